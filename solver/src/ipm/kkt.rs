@@ -20,7 +20,7 @@
 
 use super::structure::{RowKind, Structure};
 use crate::linalg::{
-    refine, KktSolver, LinSolveError, RefineScratch, RefineSettings, SymmetricLower,
+    refine_with_norm, KktSolver, LinSolveError, RefineScratch, RefineSettings, SymmetricLower,
 };
 use crate::settings::Settings;
 use std::time::{Duration, Instant};
@@ -41,13 +41,19 @@ pub(crate) struct Kkt {
     nnz_j: usize,
     pattern: SymmetricLower,
     /// 0 for Hessian entries of fixed variables, 1 otherwise.
-    hess_mask: Vec<f64>,
+    pub(super) hess_mask: Vec<f64>,
     /// 0 for Jacobian entries of fixed variables or free rows, 1 otherwise.
-    jac_mask: Vec<f64>,
+    pub(super) jac_mask: Vec<f64>,
     values: Vec<f64>,
     target: Vec<f64>,
-    solver: Box<dyn KktSolver>,
-    b: Vec<f64>,
+    /// `‖target‖∞`, computed at the first solve after each factorization (it costs
+    /// as much as a matrix-vector product, and most factorizations are only probes
+    /// of the inertia that are never solved with).
+    target_norm: Option<f64>,
+    /// Scratch of the norm computation.
+    norm_scratch: (Vec<f64>, Vec<f64>),
+    pub(super) solver: Box<dyn KktSolver>,
+    pub(super) b: Vec<f64>,
     sol: Vec<f64>,
     scratch: RefineScratch,
     refine_settings: RefineSettings,
@@ -118,6 +124,8 @@ impl Kkt {
                 .collect(),
             values: vec![0.0; total],
             target: vec![0.0; total],
+            target_norm: None,
+            norm_scratch: (Vec::new(), Vec::new()),
             solver,
             b: vec![0.0; n + m],
             sol: vec![0.0; n + m],
@@ -148,7 +156,7 @@ impl Kkt {
     /// Writes the matrix values for given δw, δc into `out`. With `hess = None` the
     /// Hessian block is zero (used for the least-squares multiplier estimate).
     #[allow(clippy::too_many_arguments)]
-    fn fill_into(
+    pub(super) fn fill_into(
         out: &mut [f64],
         st: &Structure,
         masks: (&[f64], &[f64]),
@@ -185,7 +193,7 @@ impl Kkt {
         }
     }
 
-    fn factor_once(
+    pub(super) fn factor_once(
         &mut self,
         st: &Structure,
         hess: Option<&[f64]>,
@@ -213,6 +221,7 @@ impl Kkt {
                 RowKind::Free => -1.0,
             };
         }
+        self.target_norm = None;
         let t = Instant::now();
         let r = self.solver.factor(&self.values);
         self.time += t.elapsed();
@@ -350,11 +359,21 @@ impl Kkt {
         let t = Instant::now();
         self.sol.copy_from_slice(&self.b);
         let r = (|| {
+            let k_norm = match self.target_norm {
+                Some(v) => v,
+                None => {
+                    let (merged, sums) = &mut self.norm_scratch;
+                    let v = self.pattern.inf_norm(&self.target, merged, sums)?;
+                    self.target_norm = Some(v);
+                    v
+                }
+            };
             self.solver.solve_in_place(&mut self.sol)?;
-            refine(
+            refine_with_norm(
                 &mut *self.solver,
                 &self.pattern,
                 &self.target,
+                k_norm,
                 &self.b,
                 &mut self.sol,
                 &self.refine_settings,

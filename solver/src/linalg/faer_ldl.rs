@@ -107,8 +107,12 @@ struct Analysis {
     mat: SparseColMat<usize, f64>,
     /// Whether `mat` is stored permuted (see [`FaerLdlOptions::prepermute`]).
     prepermuted: bool,
-    /// `slot[k]`: position in `mat`'s value array of the caller's entry `k`.
-    slot: Vec<usize>,
+    /// The refill as a gather: `first_source[p]` is the first caller entry summed into
+    /// CSC position `p` (`NO_SOURCE` for a diagonal entry the caller does not give).
+    first_source: Vec<u32>,
+    /// Further caller entries of already-sourced positions, `(position, entry)` in
+    /// increasing entry order, so duplicates are summed in the caller's order.
+    extra_sources: Vec<(u32, u32)>,
     symbolic: SymbolicCholesky<usize>,
     /// Values of L (with D on its diagonal), `symbolic.len_val()` long.
     l_values: Vec<f64>,
@@ -116,6 +120,31 @@ struct Analysis {
     mem: MemBuffer,
     /// Whether `l_values` holds a complete, nonsingular factor of the last values.
     factored: bool,
+}
+
+/// Marks a CSC position that no caller entry fills.
+const NO_SOURCE: u32 = u32::MAX;
+
+/// Turns the scatter map `slot` (caller entry → CSC position) into the gather arrays
+/// of [`Analysis`]. Errors if the counts do not fit in `u32`.
+fn gather_of(slot: &[usize], nnz: usize) -> Result<(Vec<u32>, Vec<(u32, u32)>), LinSolveError> {
+    if slot.len() >= NO_SOURCE as usize || nnz >= NO_SOURCE as usize {
+        return Err(LinSolveError::InvalidPattern(format!(
+            "{} entries ({nnz} distinct) exceed the supported maximum {}",
+            slot.len(),
+            NO_SOURCE - 1
+        )));
+    }
+    let mut first = vec![NO_SOURCE; nnz];
+    let mut extra = Vec::new();
+    for (k, &p) in slot.iter().enumerate() {
+        if first[p] == NO_SOURCE {
+            first[p] = k as u32;
+        } else {
+            extra.push((p as u32, k as u32));
+        }
+    }
+    Ok((first, extra))
 }
 
 /// Sparse symmetric-indefinite LDLᵀ with a fixed pattern, on faer 0.24.
@@ -338,11 +367,13 @@ impl KktSolver for FaerLdl {
             LinSolveError::Backend("cannot allocate the factorization workspace".into())
         })?;
         let l_values = vec![0.0; symbolic.len_val()];
+        let (first_source, extra_sources) = gather_of(&slot, mat.val().len())?;
         self.analysis = Some(Analysis {
             dim,
             n_entries: rows.len(),
             mat,
-            slot,
+            first_source,
+            extra_sources,
             prepermuted,
             symbolic,
             l_values,
@@ -367,12 +398,19 @@ impl KktSolver for FaerLdl {
                 a.n_entries
             )));
         }
-        // Refill in place; duplicates accumulate into the same slot. A non-finite
-        // value makes its slot non-finite, so one scan of the CSC values checks both.
+        // Refill in place: a gather (sequential writes), then the duplicates added in
+        // the caller's order. A non-finite value makes its slot non-finite, so one scan
+        // of the CSC values checks both.
         let csc = a.mat.val_mut();
-        csc.iter_mut().for_each(|v| *v = 0.0);
-        for (&s, &v) in a.slot.iter().zip(values) {
-            csc[s] += v;
+        for (v, &k) in csc.iter_mut().zip(&a.first_source) {
+            *v = if k == NO_SOURCE {
+                0.0
+            } else {
+                values[k as usize]
+            };
+        }
+        for &(p, k) in &a.extra_sources {
+            csc[p as usize] += values[k as usize];
         }
         let mut scale = 0.0f64;
         let mut finite = true;

@@ -13,7 +13,7 @@ pub mod testing;
 pub use dense::{DenseLdl, DENSE_ZERO_EIGENVALUE_TOLERANCE};
 pub use faer_ldl::{FactorKind, FaerLdl, FaerLdlOptions, Threads};
 pub use pattern::SymmetricLower;
-pub use refine::{refine, RefineOutcome, RefineScratch, RefineSettings};
+pub use refine::{refine, refine_with_norm, RefineOutcome, RefineScratch, RefineSettings};
 
 /// Inertia of a symmetric matrix: the numbers of positive, negative and zero
 /// eigenvalues (read from the pivots D of an LDLᵀ factorization).

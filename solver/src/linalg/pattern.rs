@@ -18,6 +18,9 @@ pub struct SymmetricLower {
     unique: Vec<usize>,
     /// The distinct (row, col) pairs, sorted.
     unique_rc: Vec<(usize, usize)>,
+    /// `(row, col)` of every entry as `u32`, for the products in the refinement loop
+    /// (half the memory traffic of `usize` pairs; the pattern is checked to fit).
+    entries32: Vec<(u32, u32)>,
 }
 
 impl SymmetricLower {
@@ -28,6 +31,12 @@ impl SymmetricLower {
     /// the message names the first offending entry.
     pub fn new(dim: usize, rows: &[usize], cols: &[usize]) -> Result<Self, LinSolveError> {
         validate_pattern(dim, rows, cols)?;
+        if u32::try_from(dim).is_err() {
+            return Err(LinSolveError::InvalidPattern(format!(
+                "dimension {dim} exceeds the supported maximum {}",
+                u32::MAX
+            )));
+        }
         let mut order: Vec<usize> = (0..rows.len()).collect();
         order.sort_unstable_by_key(|&k| (cols[k], rows[k]));
         let mut unique = vec![0; rows.len()];
@@ -45,6 +54,12 @@ impl SymmetricLower {
             cols: cols.to_vec(),
             unique,
             unique_rc,
+            // both indices are < dim <= u32::MAX (checked above)
+            entries32: rows
+                .iter()
+                .zip(cols)
+                .map(|(&r, &c)| (r as u32, c as u32))
+                .collect(),
         })
     }
 
@@ -78,6 +93,18 @@ impl SymmetricLower {
             }
         }
         Ok(())
+    }
+
+    /// `‖K‖∞`: the largest absolute row sum of the full symmetric matrix, duplicates
+    /// summed first (the maximum of [`abs_row_sums`](Self::abs_row_sums)).
+    pub fn inf_norm(
+        &self,
+        values: &[f64],
+        merged: &mut Vec<f64>,
+        sums: &mut Vec<f64>,
+    ) -> Result<f64, LinSolveError> {
+        self.abs_row_sums(values, merged, sums)?;
+        Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
     }
 
     /// Dimension of the (square) matrix.
@@ -131,7 +158,8 @@ impl SymmetricLower {
         self.check_vector("x", x)?;
         self.check_vector("y", y)?;
         y.iter_mut().for_each(|v| *v = 0.0);
-        for ((&r, &c), &v) in self.rows.iter().zip(&self.cols).zip(values) {
+        for (&(r, c), &v) in self.entries32.iter().zip(values) {
+            let (r, c) = (r as usize, c as usize);
             y[r] += v * x[c];
             if r != c {
                 y[c] += v * x[r];

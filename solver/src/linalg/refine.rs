@@ -76,6 +76,26 @@ pub fn refine<S: KktSolver + ?Sized>(
     settings: &RefineSettings,
     scratch: &mut RefineScratch,
 ) -> Result<RefineOutcome, LinSolveError> {
+    let RefineScratch {
+        row_sums, merged, ..
+    } = scratch;
+    let k_norm = matrix.inf_norm(values, merged, row_sums)?;
+    refine_with_norm(solver, matrix, values, k_norm, b, x, settings, scratch)
+}
+
+/// [`refine`] with `‖K‖∞` given (from [`SymmetricLower::inf_norm`]), so that a caller
+/// solving several right-hand sides with the same matrix computes it once.
+#[allow(clippy::too_many_arguments)]
+pub fn refine_with_norm<S: KktSolver + ?Sized>(
+    solver: &mut S,
+    matrix: &SymmetricLower,
+    values: &[f64],
+    k_norm: f64,
+    b: &[f64],
+    x: &mut [f64],
+    settings: &RefineSettings,
+    scratch: &mut RefineScratch,
+) -> Result<RefineOutcome, LinSolveError> {
     let n = matrix.dim();
     if values.len() != matrix.nnz() || b.len() != n || x.len() != n {
         return Err(LinSolveError::Usage(format!(
@@ -92,15 +112,11 @@ pub fn refine<S: KktSolver + ?Sized>(
     let RefineScratch {
         residual,
         correction,
-        row_sums,
-        merged,
+        ..
     } = scratch;
     residual.resize(n, 0.0);
     correction.resize(n, 0.0);
 
-    // ‖K‖∞ of the full symmetric matrix (duplicates summed first).
-    matrix.abs_row_sums(values, merged, row_sums)?;
-    let k_norm = row_sums.iter().fold(0.0f64, |m, v| m.max(*v));
     let b_norm = inf_norm(b);
     let ratio_of = |res: &[f64], x: &[f64]| {
         let denom = k_norm * inf_norm(x) + b_norm;
