@@ -174,6 +174,31 @@ struct BenchArgs {
     /// Iteration limit of each run.
     #[arg(long, value_name = "K", default_value_t = 1000)]
     max_iter: usize,
+    /// Override planner.guess_weight (α_g) in every run.
+    #[arg(long, value_name = "X")]
+    guess_weight: Option<f64>,
+    /// Start every velocity of the guess at 0 in every run.
+    #[arg(long, conflicts_with = "velocity_init")]
+    no_velocity_init: bool,
+    /// Velocity initialisation of the guess in every run.
+    #[arg(long, value_enum, value_name = "RULE")]
+    velocity_init: Option<VelocityInitArg>,
+    /// Start the OBCA multipliers at 0 in every run (no Clarabel warm start).
+    #[arg(long)]
+    cold_duals: bool,
+    /// Vary one setting over the values given (repeatable: the cartesian product):
+    /// guess-weight=X,..., time-weight=X,..., velocity-init=on|off|code|paper|zero,...,
+    /// duals=warm|cold,... The last value is the reference of the summary.
+    #[arg(long, value_name = "KEY=V1,V2,...", value_parser = bench::parse_ablation)]
+    ablation: Vec<bench::Ablation>,
+    /// A table of the paper: 1 the models polyfly, single and agnostic; 2 guess-weight=0,1,5;
+    /// 3 velocity-init=on,off.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=3),
+          conflicts_with = "ablation")]
+    table: Option<u8>,
+    /// Print the table as Markdown, with the summary and the failed runs.
+    #[arg(long, conflicts_with = "json")]
+    markdown: bool,
 }
 
 #[derive(Debug, clap::Args)]
