@@ -310,13 +310,17 @@ impl<P: NlpProblem> KktProbe<P> {
         Ok(())
     }
 
-    /// Calls the problem's `prepare` at the current `x` (the per-point work a problem
-    /// does once before its evaluations). The solver's evaluator then forgets its
-    /// cache, so the next evaluation prepares again.
-    pub fn prepare(&mut self) -> Result<(), ProbeError> {
+    /// Calls the problem's `prepare` at `x` (length n): the per-point work a problem
+    /// does once before its evaluations, timed at a point of the caller's choice
+    /// (problems that cache per-point work skip it at an unchanged point, so a timing
+    /// alternates between two points). The probe's point does not move; the solver's
+    /// evaluator forgets its cache, so the next evaluation prepares at the probe's
+    /// point again.
+    pub fn prepare_at(&mut self, x: &[f64]) -> Result<(), ProbeError> {
         let s = &mut self.solver;
+        check_len("x", x.len(), s.st.n)?;
+        check_finite("x", x)?;
         s.nlp.invalidate();
-        let x = &s.cur.w[..s.st.n];
         s.nlp
             .problem
             .prepare(x)
@@ -817,6 +821,10 @@ mod tests {
                 what: "delta_c",
                 ..
             })
+        ));
+        assert!(matches!(
+            p.prepare_at(&[1.0; 5]),
+            Err(ProbeError::Length { what: "x", .. })
         ));
         let mut rhs = vec![0.0; N + M];
         assert_eq!(
