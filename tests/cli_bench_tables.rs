@@ -1,0 +1,397 @@
+//! `polyfly bench --table 1|2|3`, `--ablation KEY=V,...` and `--markdown`: the paper's
+//! Tables I–III with one command each. The layout tests stop the solver after a few
+//! iterations; the tests of the numbers solve maze_7 (the smallest scene) for real.
+
+use std::process::{Command, Output};
+
+fn polyfly(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_polyfly"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the polyfly binary runs")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The cells of a Markdown table row `| a | b |`.
+fn cells(line: &str) -> Vec<String> {
+    line.trim()
+        .trim_start_matches('|')
+        .trim_end_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
+}
+
+/// The Markdown table at the top of stdout: the header and the data rows.
+fn markdown_table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let lines: Vec<&str> = text.lines().take_while(|l| l.starts_with('|')).collect();
+    assert!(lines.len() >= 2, "no Markdown table in:\n{text}");
+    assert!(
+        cells(lines[1])
+            .iter()
+            .all(|c| c.len() >= 3 && c.chars().all(|ch| ch == '-' || ch == ':')),
+        "the second line is not the rule: {text}"
+    );
+    (
+        cells(lines[0]),
+        lines[2..].iter().map(|l| cells(l)).collect(),
+    )
+}
+
+fn column(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column `{name}` in {header:?}"))
+}
+
+fn json_runs(out: &Output) -> Vec<serde_json::Value> {
+    stdout(out)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect()
+}
+
+#[test]
+fn table_1_has_a_row_per_scene_and_model_and_the_improvement_columns() {
+    let out = polyfly(&[
+        "bench",
+        "scenes/maze_7.toml",
+        "scenes/maze_2.toml",
+        "--table",
+        "1",
+        "--max-iter",
+        "2",
+        "--markdown",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    let text = stdout(&out);
+    let (header, rows) = markdown_table(&text);
+    for name in [
+        "scene",
+        "model",
+        "success",
+        "T (s)",
+        "path (m)",
+        "comp. (s)",
+        "iters",
+        "% T impr. vs single",
+        "% T impr. vs agnostic",
+    ] {
+        column(&header, name);
+    }
+    assert!(!header.contains(&"variant".to_string()), "{header:?}");
+    let order: Vec<(String, String)> = rows.iter().map(|r| (r[0].clone(), r[1].clone())).collect();
+    let mut expected = Vec::new();
+    for scene in ["maze_7", "maze_2"] {
+        for model in ["polyfly", "single", "agnostic"] {
+            expected.push((scene.to_string(), model.to_string()));
+        }
+    }
+    assert_eq!(order, expected, "{text}");
+    let success = column(&header, "success");
+    assert!(rows.iter().all(|r| r[success] == "0/1"), "{text}");
+    // Two iterations solve nothing: every run is listed with its trial.
+    assert!(text.contains("Failed runs (6):"), "{text}");
+    assert!(
+        text.contains("- maze_2 agnostic trial 0 (unperturbed): max_iterations after 2 iterations"),
+        "{text}"
+    );
+}
+
+#[test]
+fn table_1_conflicts_with_model() {
+    let out = polyfly(&[
+        "bench",
+        "scenes/maze_7.toml",
+        "--table",
+        "1",
+        "--model",
+        "single",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("--table 1") && err.contains("--model"),
+        "{err}"
+    );
+}
+
+#[test]
+fn table_3_rows_are_scene_by_variant_with_on_against_off() {
+    let out = polyfly(&[
+        "bench",
+        "scenes/maze_7.toml",
+        "--table",
+        "3",
+        "--trials",
+        "2",
+        "--max-iter",
+        "2",
+        "--markdown",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    let text = stdout(&out);
+    let (header, rows) = markdown_table(&text);
+    let variant = column(&header, "variant");
+    let change = column(&header, "% iters vs velocity-init=off");
+    assert_eq!(rows.len(), 2, "{text}");
+    assert_eq!(rows[0][variant], "velocity-init=on");
+    assert_eq!(rows[1][variant], "velocity-init=off");
+    assert_eq!(rows[1][change], "ref");
+    // Both variants stop at 2 iterations: no change.
+    assert_eq!(rows[0][change], "+0.0", "{text}");
+    assert_eq!(rows[0][column(&header, "success")], "0/2");
+    assert!(
+        text.contains("velocity-init=on against velocity-init=off: mean % change in iterations"),
+        "{text}"
+    );
+    assert!(text.contains("Failed runs (4):"), "{text}");
+    assert!(text.contains("trial 1 (--seed 1)"), "{text}");
+}
+
+#[test]
+fn the_plain_table_has_one_line_per_scene_and_variant() {
+    let out = polyfly(&[
+        "bench",
+        "scenes/maze_7.toml",
+        "scenes/maze_2.toml",
+        "--ablation",
+        "guess-weight=0,1,5",
+        "--max-iter",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    let text = stdout(&out);
+    let table: Vec<&str> = text.lines().take_while(|l| !l.is_empty()).collect();
+    assert_eq!(table.len(), 1 + 2 * 3, "{text}");
+    assert!(table[0].starts_with("scene") && table[0].contains("variant"));
+    let variants: Vec<String> = table[1..]
+        .iter()
+        .map(|l| {
+            let words: Vec<&str> = l.split_whitespace().collect();
+            format!("{} {} {}", words[0], words[1], words[2])
+        })
+        .collect();
+    assert_eq!(
+        variants,
+        [
+            "maze_7 polyfly guess-weight=0",
+            "maze_7 polyfly guess-weight=1",
+            "maze_7 polyfly guess-weight=5",
+            "maze_2 polyfly guess-weight=0",
+            "maze_2 polyfly guess-weight=1",
+            "maze_2 polyfly guess-weight=5",
+        ]
+    );
+    // The direction summary of Table II: the scenes that fail, per variant.
+    assert!(
+        text.contains(
+            "polyfly guess-weight=0: scenes not solved in every trial: maze_7 (0/1), maze_2 (0/1)"
+        ),
+        "{text}"
+    );
+}
+
+#[test]
+fn json_lines_carry_the_variant_trial_and_seed() {
+    let out = polyfly(&[
+        "bench",
+        "scenes/maze_7.toml",
+        "--ablation",
+        "velocity-init=on,off",
+        "--ablation",
+        "duals=warm,cold",
+        "--trials",
+        "2",
+        "--max-iter",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    let runs = json_runs(&out);
+    assert_eq!(runs.len(), 2 * 2 * 2);
+    let seen: Vec<(String, u64, Option<u64>)> = runs
+        .iter()
+        .map(|r| {
+            (
+                r["variant"].as_str().expect("a variant").to_string(),
+                r["trial"].as_u64().expect("a trial"),
+                r["seed"].as_u64(),
+            )
+        })
+        .collect();
+    let mut expected = Vec::new();
+    for v in ["on", "off"] {
+        for d in ["warm", "cold"] {
+            for t in 0..2u64 {
+                expected.push((
+                    format!("velocity-init={v} duals={d}"),
+                    t,
+                    (t > 0).then_some(t),
+                ));
+            }
+        }
+    }
+    assert_eq!(seen, expected);
+    for r in &runs {
+        // The 11 keys of `plan --json`, then variant, trial, seed.
+        assert_eq!(r.as_object().unwrap().len(), 14, "{r}");
+        assert_eq!(r["scene"], "maze_7");
+        assert_eq!(r["status"], "max_iterations");
+    }
+}
+
+#[test]
+fn bad_values_name_the_flag() {
+    let cases: &[(&[&str], i32, &[&str])] = &[
+        (
+            &["--ablation", "guess-weight=-1"],
+            4,
+            &["--ablation guess-weight=-1"],
+        ),
+        (
+            &["--ablation", "time-weight=1,inf"],
+            4,
+            &["--ablation time-weight=inf"],
+        ),
+        (
+            &["--ablation", "guess-weight=heavy"],
+            2,
+            &["--ablation", "heavy"],
+        ),
+        (&["--ablation", "wind=1,2"], 2, &["--ablation", "wind"]),
+        (
+            &["--ablation", "guess-weight"],
+            2,
+            &["--ablation", "KEY=V1,V2"],
+        ),
+        (
+            &["--ablation", "guess-weight=1,"],
+            2,
+            &["--ablation", "empty"],
+        ),
+        (
+            &["--ablation", "velocity-init=sideways"],
+            2,
+            &["--ablation", "sideways"],
+        ),
+        (
+            &["--ablation", "duals=lukewarm"],
+            2,
+            &["--ablation", "lukewarm"],
+        ),
+        (
+            &["--ablation", "duals=warm", "--ablation", "duals=cold"],
+            2,
+            &["--ablation duals", "twice"],
+        ),
+        (
+            &["--ablation", "guess-weight=0,5", "--guess-weight", "1"],
+            2,
+            &["--guess-weight", "guess-weight"],
+        ),
+        (
+            &["--table", "3", "--no-velocity-init"],
+            2,
+            &["--table 3", "--no-velocity-init"],
+        ),
+        (
+            &["--table", "2", "--guess-weight", "2"],
+            2,
+            &["--table 2", "--guess-weight"],
+        ),
+        (
+            &["--table", "2", "--ablation", "duals=cold"],
+            2,
+            &["--table", "--ablation"],
+        ),
+        (&["--table", "4"], 2, &["--table"]),
+        (&["--table", "0"], 2, &["--table"]),
+        (&["--markdown", "--json"], 2, &["--markdown", "--json"]),
+        (&["--guess-weight=-2"], 4, &["--guess-weight -2"]),
+        (&["--max-iter", "0"], 4, &["--max-iter 0"]),
+    ];
+    for (extra, code, words) in cases {
+        let mut args = vec!["bench", "scenes/maze_7.toml"];
+        args.extend_from_slice(extra);
+        let out = polyfly(&args);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(*code), "{args:?}: {err}");
+        for w in *words {
+            assert!(err.contains(w), "{args:?}: `{w}` not in: {err}");
+        }
+        assert!(stdout(&out).is_empty(), "{args:?}");
+    }
+}
+
+/// The table's means and its "% iters" column are those of the runs `--json` reports
+/// (the runs are reproducible bit for bit), and the ablation changes the solve.
+#[test]
+fn table_2_numbers_are_the_means_of_the_runs() {
+    let common = [
+        "bench",
+        "scenes/maze_7.toml",
+        "--ablation",
+        "guess-weight=0,5",
+        "--trials",
+        "2",
+    ];
+    let json = polyfly(&[&common[..], &["--json"]].concat());
+    let table = polyfly(&[&common[..], &["--markdown"]].concat());
+    assert_eq!(json.status.code(), table.status.code(), "{}", stderr(&json));
+    let runs = json_runs(&json);
+    assert_eq!(runs.len(), 4);
+    let (header, rows) = markdown_table(&stdout(&table));
+    assert_eq!(rows.len(), 2);
+    let mut mean_iterations = Vec::new();
+    for (row, weight) in rows.iter().zip(["0", "5"]) {
+        let mine: Vec<&serde_json::Value> = runs
+            .iter()
+            .filter(|r| r["variant"] == format!("guess-weight={weight}"))
+            .collect();
+        assert_eq!(mine.len(), 2);
+        let ok: Vec<&&serde_json::Value> = mine
+            .iter()
+            .filter(|r| {
+                (r["status"] == "solved" || r["status"] == "acceptable")
+                    && r["collision_free"] == true
+            })
+            .collect();
+        assert_eq!(
+            row[column(&header, "success")],
+            format!("{}/2", ok.len()),
+            "{row:?}"
+        );
+        if !ok.is_empty() {
+            let t: f64 = ok
+                .iter()
+                .map(|r| r["duration_s"].as_f64().unwrap())
+                .sum::<f64>()
+                / ok.len() as f64;
+            assert_eq!(row[column(&header, "T (s)")], format!("{t:.3}"), "{row:?}");
+        }
+        let it: f64 = mine
+            .iter()
+            .map(|r| r["iterations"].as_f64().unwrap())
+            .sum::<f64>()
+            / 2.0;
+        assert_eq!(row[column(&header, "iters")], format!("{it:.0}"));
+        mean_iterations.push(it);
+    }
+    let change = 100.0 * (mean_iterations[0] - mean_iterations[1]) / mean_iterations[1];
+    assert_eq!(
+        rows[0][column(&header, "% iters vs guess-weight=5")],
+        format!("{change:+.1}")
+    );
+    // Without the guess cost the optimiser lands elsewhere: another objective.
+    assert_ne!(runs[0]["objective"], runs[2]["objective"]);
+}
