@@ -359,16 +359,24 @@ fn table_2_numbers_are_the_means_of_the_runs() {
             .filter(|r| r["variant"] == format!("guess-weight={weight}"))
             .collect();
         assert_eq!(mine.len(), 2);
+        // A success: solved and collision-free at the knots (the paper's); the
+        // continuous success also between the knots.
         let ok: Vec<&&serde_json::Value> = mine
             .iter()
             .filter(|r| {
                 (r["status"] == "solved" || r["status"] == "acceptable")
-                    && r["collision_free"] == true
+                    && r["min_clearance_knots_m"].as_f64().is_none_or(|c| c > 0.0)
             })
             .collect();
+        let continuous = ok.iter().filter(|r| r["collision_free"] == true).count();
         assert_eq!(
             row[column(&header, "success")],
             format!("{}/2", ok.len()),
+            "{row:?}"
+        );
+        assert_eq!(
+            row[column(&header, "success (cont.)")],
+            format!("{continuous}/2"),
             "{row:?}"
         );
         if !ok.is_empty() {

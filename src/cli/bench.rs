@@ -5,9 +5,11 @@
 //! proximity-to-guess cost) and Table III (velocity initialisation on/off).
 //!
 //! Trial 0 plans from the unperturbed initial guess; trial k ≥ 1 with `--seed k`. A run
-//! is a success when its status is `solved` or `acceptable` and it is collision-free
-//! over the continuous trajectory. The table gives means over the successful runs for
-//! T and the path length, and means over all runs for the iterations and the time.
+//! is a success (issue 6, the paper's success ratio) when its status is `solved` or
+//! `acceptable` and it is collision-free at the knots; the stricter `success (cont.)`
+//! also asks for it to be collision-free over the continuous trajectory. The table gives
+//! means over the successful runs for T and the path length, and means over all runs for
+//! the iterations and the time.
 
 use std::io::IsTerminal;
 
@@ -24,6 +26,11 @@ use super::{
 
 /// The keys `--ablation KEY=V1,V2,...` accepts.
 const ABLATION_KEYS: &str = "guess-weight, time-weight, velocity-init, duals";
+
+/// Title of the list of runs that are not a success.
+const FAILED: &str = "Failed runs";
+/// Title of the list of successes that collide between the knots.
+const CUTTING: &str = "Successes that collide between the knots";
 
 /// One setting of an ablation: what a variant changes in the plan options.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -238,27 +245,43 @@ struct Run {
 }
 
 impl Run {
-    /// Solved or acceptable, and collision-free over the continuous trajectory.
+    /// Solved or acceptable, and collision-free at the knots (the paper's success).
     fn is_success(&self) -> bool {
-        self.summary
-            .as_ref()
-            .is_some_and(|s| (s.status == "solved" || s.status == "acceptable") && s.collision_free)
+        self.summary.as_ref().is_some_and(|s| {
+            is_solved(s) && !(s.min_clearance_knots_m <= 0.0) // NaN: no obstacle
+        })
     }
 
-    /// Why the run is not a success (`None` for a success).
+    /// A success that is also collision-free over the continuous trajectory.
+    fn is_continuous_success(&self) -> bool {
+        self.is_success() && self.summary.as_ref().is_some_and(|s| s.collision_free)
+    }
+
+    /// Why the run is not a success, or not collision-free between the knots (`None`
+    /// for a continuous success).
     fn failure(&self) -> Option<String> {
         match &self.summary {
             None => Some("error (see stderr)".to_string()),
-            Some(s) if s.status != "solved" && s.status != "acceptable" => {
+            Some(s) if !is_solved(s) => {
                 Some(format!("{} after {} iterations", s.status, s.iterations))
             }
+            Some(s) if !self.is_success() => Some(format!(
+                "{} but collides at the knots (knot clearance {:.4} m)",
+                s.status, s.min_clearance_knots_m
+            )),
             Some(s) if !s.collision_free => Some(format!(
-                "{} but collides (continuous clearance {:.4} m)",
+                "{}, collision-free at the knots, but collides between them (continuous \
+                 clearance {:.4} m)",
                 s.status, s.min_clearance_continuous_m
             )),
             Some(_) => None,
         }
     }
+}
+
+/// Status `solved` or `acceptable`.
+fn is_solved(s: &PlanSummary) -> bool {
+    s.status == "solved" || s.status == "acceptable"
 }
 
 /// All runs of one scene × model × variant.
@@ -281,6 +304,12 @@ impl Row {
     }
     fn success_count(&self) -> usize {
         self.runs.iter().filter(|r| r.is_success()).count()
+    }
+    fn continuous_success_count(&self) -> usize {
+        self.runs
+            .iter()
+            .filter(|r| r.is_continuous_success())
+            .count()
     }
     /// Mean T over the successful runs, s.
     fn mean_t(&self) -> Option<f64> {
@@ -405,7 +434,8 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
         }
     }
     progress.finish();
-    let failures = failed_runs(&rows);
+    let failures = listed_runs(&rows, |r| !r.is_success());
+    let cutting = listed_runs(&rows, Run::is_success);
     if !args.json {
         print_table(&rows, &variants, args.markdown);
         let notes = summary_lines(&rows, &variants);
@@ -420,24 +450,12 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
             }
         }
         if args.markdown {
-            say!();
-            if failures.is_empty() {
-                say!("Failed runs: none.");
-            } else {
-                say!("Failed runs ({}):", failures.len());
-                say!();
-                for f in &failures {
-                    say!("- {f}");
-                }
-            }
+            print_runs(FAILED, &failures, true);
+            print_runs(CUTTING, &cutting, true);
         }
     }
-    if !failures.is_empty() {
-        eprintln!("failed runs ({} of {total}):", failures.len());
-        for f in &failures {
-            eprintln!("  {f}");
-        }
-    }
+    print_runs(FAILED, &failures, false);
+    print_runs(CUTTING, &cutting, false);
     if had_error {
         EXIT_OTHER
     } else if all_solved {
@@ -534,11 +552,12 @@ fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
     (n > 0).then(|| sum / n as f64)
 }
 
-/// `scene model variant seed: why`, one per run that is not a success.
-fn failed_runs(rows: &[Row]) -> Vec<String> {
+/// `scene model [variant] trial k: why`, one per run that `keep` selects and that is
+/// not a continuous success.
+fn listed_runs(rows: &[Row], keep: impl Fn(&Run) -> bool) -> Vec<String> {
     let mut out = Vec::new();
     for row in rows {
-        for run in &row.runs {
+        for run in row.runs.iter().filter(|r| keep(r)) {
             if let Some(why) = run.failure() {
                 out.push(format!(
                     "{} {}{}{} {}: {why}",
@@ -552,6 +571,28 @@ fn failed_runs(rows: &[Row]) -> Vec<String> {
         }
     }
     out
+}
+
+/// Prints `title (K):` and the runs, or `title: none.`; to stdout as a Markdown list,
+/// or to stderr indented.
+fn print_runs(title: &str, runs: &[String], markdown: bool) {
+    if markdown {
+        say!();
+        if runs.is_empty() {
+            say!("{title}: none.");
+        } else {
+            say!("{title} ({}):", runs.len());
+            say!();
+            for f in runs {
+                say!("- {f}");
+            }
+        }
+    } else if !runs.is_empty() {
+        eprintln!("{} ({}):", title.to_lowercase(), runs.len());
+        for f in runs {
+            eprintln!("  {f}");
+        }
+    }
 }
 
 /// The reference row of `row` for the "% T improvement" of PolyFly over `model`: the
@@ -611,7 +652,14 @@ fn print_table(rows: &[Row], variants: &[Variant], markdown: bool) {
     if ablation {
         header.push("variant".into());
     }
-    for h in ["success", "T (s)", "path (m)", "comp. (s)", "iters"] {
+    for h in [
+        "success",
+        "success (cont.)",
+        "T (s)",
+        "path (m)",
+        "comp. (s)",
+        "iters",
+    ] {
         header.push(h.into());
     }
     for m in &others {
@@ -627,6 +675,11 @@ fn print_table(rows: &[Row], variants: &[Variant], markdown: bool) {
             line.push(row.variant.clone());
         }
         line.push(format!("{}/{}", row.success_count(), row.runs.len()));
+        line.push(format!(
+            "{}/{}",
+            row.continuous_success_count(),
+            row.runs.len()
+        ));
         line.push(fmt(row.mean_t(), 3));
         line.push(fmt(row.mean_path(), 3));
         line.push(fmt(row.mean_time(), 2));
@@ -748,20 +801,34 @@ fn summary_lines(rows: &[Row], variants: &[Variant]) -> Vec<String> {
     }
     for model in &models {
         for v in variants {
-            let failing: Vec<String> = rows
-                .iter()
-                .filter(|r| &r.model == model && r.variant == v.label)
+            let mine = || {
+                rows.iter()
+                    .filter(|r| &r.model == model && r.variant == v.label)
+            };
+            let list = |items: Vec<String>| {
+                if items.is_empty() {
+                    "none".to_string()
+                } else {
+                    items.join(", ")
+                }
+            };
+            let failing: Vec<String> = mine()
                 .filter(|r| r.success_count() < r.runs.len())
                 .map(|r| format!("{} ({}/{})", r.scene, r.success_count(), r.runs.len()))
                 .collect();
+            let cutting: Vec<String> = mine()
+                .filter(|r| r.continuous_success_count() < r.success_count())
+                .map(|r| {
+                    let k = r.success_count() - r.continuous_success_count();
+                    format!("{} ({k}/{})", r.scene, r.runs.len())
+                })
+                .collect();
             out.push(format!(
-                "{model} {}: scenes not solved in every trial: {}",
+                "{model} {}: scenes not solved in every trial: {}; successes that collide \
+                 between the knots: {}",
                 v.label,
-                if failing.is_empty() {
-                    "none".to_string()
-                } else {
-                    failing.join(", ")
-                }
+                list(failing),
+                list(cutting)
             ));
         }
         let Some(reference) = variants.last() else {

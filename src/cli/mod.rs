@@ -49,7 +49,7 @@ enum Command {
     Check(CheckArgs),
     /// Draw the pictures, the 3-D viewer and the ROS export of a saved trajectory.json.
     Render(RenderArgs),
-    /// Plan every scene × model × trial and print the paper's Table I layout.
+    /// Plan every scene × model × variant × trial and print the paper's Tables I-III.
     Bench(BenchArgs),
 }
 
