@@ -250,6 +250,12 @@ pub struct Settings {
     /// is noticed). Saves up to one factorization per iteration when the Hessian stays
     /// indefinite; in the spirit of Ipopt's `degen_iters_max` = 3. 0 disables.
     pub perturbed_iters_skip_unperturbed: usize,
+    /// While the inertia correction keeps needing δw > 0, factor the current trial
+    /// and the next one of the sequence at the same time on two rayon threads (a
+    /// second linear solver with the same analysis). The iterates are the same as
+    /// without it; only the wall time changes. Used only when rayon has more than
+    /// one thread (not in Ipopt).
+    pub speculative_inertia_trials: bool,
     /// δ̄c (`jacobian_regularization_value`). The factorization always keeps at
     /// least this on the constraint diagonal (faer does not pivot across the tree).
     pub jacobian_regularization_value: f64,
@@ -383,6 +389,7 @@ impl Default for Settings {
             perturb_inc_fact: 8.0,
             perturb_dec_fact: 1.0 / 3.0,
             perturbed_iters_skip_unperturbed: 3,
+            speculative_inertia_trials: true,
             jacobian_regularization_value: 1e-8,
             jacobian_regularization_exponent: 0.25,
             min_refinement_steps: 1,
@@ -572,7 +579,8 @@ impl Settings {
             accept_every_trial_step,
             start_with_resto,
             presolve_single_variable_rows,
-            keep_history
+            keep_history,
+            speculative_inertia_trials
         );
         let v = value.trim().to_ascii_lowercase();
         match name {

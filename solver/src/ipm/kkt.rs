@@ -25,6 +25,12 @@ use crate::linalg::{
 use crate::settings::Settings;
 use std::time::{Duration, Instant};
 
+/// The second linear solver of the speculative inertia trials and its matrix values.
+struct Spare {
+    solver: Box<dyn KktSolver>,
+    values: Vec<f64>,
+}
+
 /// Why no search direction could be computed.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum StepFailure {
@@ -51,8 +57,11 @@ pub(crate) struct Kkt {
     /// of the inertia that are never solved with).
     target_norm: Option<f64>,
     /// Scratch of the norm computation.
-    norm_scratch: (Vec<f64>, Vec<f64>),
+    norm_scratch: Vec<f64>,
     pub(super) solver: Box<dyn KktSolver>,
+    /// A second solver with the same analysis and its own values, for the
+    /// speculative inertia trials (see [`Kkt::factor_with_inertia_correction`]).
+    spare: Option<Spare>,
     pub(super) b: Vec<f64>,
     sol: Vec<f64>,
     scratch: RefineScratch,
@@ -80,6 +89,7 @@ impl Kkt {
     pub(crate) fn new(
         st: &Structure,
         mut solver: Box<dyn KktSolver>,
+        spare_solver: Option<Box<dyn KktSolver>>,
         settings: &Settings,
     ) -> Result<Kkt, LinSolveError> {
         let (n, m) = (st.n, st.m);
@@ -98,6 +108,16 @@ impl Kkt {
         cols.extend(n..n + m);
         let pattern = SymmetricLower::new(n + m, &rows, &cols)?;
         solver.analyze(n + m, &rows, &cols)?;
+        let spare = match spare_solver {
+            Some(mut spare) => {
+                spare.analyze(n + m, &rows, &cols)?;
+                Some(Spare {
+                    solver: spare,
+                    values: vec![0.0; total],
+                })
+            }
+            None => None,
+        };
         Ok(Kkt {
             n,
             m,
@@ -125,8 +145,9 @@ impl Kkt {
             values: vec![0.0; total],
             target: vec![0.0; total],
             target_norm: None,
-            norm_scratch: (Vec::new(), Vec::new()),
+            norm_scratch: Vec::new(),
             solver,
+            spare,
             b: vec![0.0; n + m],
             sol: vec![0.0; n + m],
             scratch: RefineScratch::default(),
@@ -209,7 +230,17 @@ impl Kkt {
             self.delta_w,
             self.delta_c,
         );
-        // the refinement target differs only on the constraint diagonal (its δc)
+        self.set_target(st);
+        let t = Instant::now();
+        let r = self.solver.factor(&self.values);
+        self.time += t.elapsed();
+        self.n_factorizations += 1;
+        r
+    }
+
+    /// The refinement target from `values`: it differs only on the constraint
+    /// diagonal (Ipopt's δc instead of the factorization's).
+    fn set_target(&mut self, st: &Structure) {
         self.target.copy_from_slice(&self.values);
         let off = self.values.len() - st.m;
         for j in 0..st.m {
@@ -222,11 +253,65 @@ impl Kkt {
             };
         }
         self.target_norm = None;
+    }
+
+    /// Factors the matrices of two inertia trials at once, `δw = dw_first` into the
+    /// main solver and `δw = dw_second` into the spare, on two rayon threads. The
+    /// refinement target is set for the first; [`Kkt::promote_spare`] makes the second
+    /// current. Both factorizations are exactly the ones the sequential loop would
+    /// compute, so the iterates do not depend on whether the trials ran in parallel.
+    fn factor_pair(
+        &mut self,
+        st: &Structure,
+        hess: &[f64],
+        jac: &[f64],
+        dw_first: f64,
+        dw_second: f64,
+    ) -> (
+        Result<crate::linalg::Inertia, LinSolveError>,
+        Result<crate::linalg::Inertia, LinSolveError>,
+    ) {
+        let Some(spare) = self.spare.as_mut() else {
+            unreachable!("factor_pair is only called with a spare solver");
+        };
+        let masks = (self.hess_mask.as_slice(), self.jac_mask.as_slice());
+        let (sigma, dc) = (self.sigma.as_slice(), self.delta_c);
+        let (main_values, main_solver) = (&mut self.values, &mut self.solver);
         let t = Instant::now();
-        let r = self.solver.factor(&self.values);
+        let (first, second) = rayon::join(
+            || {
+                Self::fill_into(main_values, st, masks, sigma, Some(hess), jac, dw_first, dc);
+                main_solver.factor(main_values)
+            },
+            || {
+                Self::fill_into(
+                    &mut spare.values,
+                    st,
+                    masks,
+                    sigma,
+                    Some(hess),
+                    jac,
+                    dw_second,
+                    dc,
+                );
+                spare.solver.factor(&spare.values)
+            },
+        );
         self.time += t.elapsed();
-        self.n_factorizations += 1;
-        r
+        self.n_factorizations += 2;
+        self.delta_w = dw_first;
+        self.set_target(st);
+        (first, second)
+    }
+
+    /// Makes the spare's factorization (of `δw = dw`) the current one.
+    fn promote_spare(&mut self, st: &Structure, dw: f64) {
+        if let Some(spare) = self.spare.as_mut() {
+            std::mem::swap(&mut self.solver, &mut spare.solver);
+            std::mem::swap(&mut self.values, &mut spare.values);
+            self.delta_w = dw;
+            self.set_target(st);
+        }
     }
 
     /// Factors the matrix for the least-squares multiplier estimate
@@ -287,49 +372,76 @@ impl Kkt {
                 .max(settings.min_hessian_perturbation);
         }
         loop {
-            let inertia = match self.factor_once(st, Some(hess), jac) {
-                Ok(i) => i,
-                Err(LinSolveError::NonFinite) => {
-                    return Err(StepFailure::Linear(LinSolveError::NonFinite))
-                }
-                Err(e) => return Err(StepFailure::Linear(e)),
-            };
-            if inertia.zero == 0 && inertia.positive == self.n && inertia.negative == self.m {
-                if self.delta_w > 0.0 {
-                    self.delta_w_last = self.delta_w;
-                    self.perturbed_streak += 1;
-                } else {
-                    self.perturbed_streak = 0;
-                }
-                self.factored = true;
-                return Ok(());
-            }
-            if inertia.zero > 0 && !singular_seen {
-                // Singular: Ipopt perturbs the constraint block; ours is already
-                // regularized for the factorization, so make the target match Ipopt's δc.
-                singular_seen = true;
-                self.delta_c_target = settings.jacobian_regularization_value
-                    * mu.powf(settings.jacobian_regularization_exponent);
-                self.delta_c = self.delta_c.max(self.delta_c_target);
-            }
-            // increase δw
-            if self.delta_w == 0.0 {
-                self.delta_w = if self.delta_w_last == 0.0 {
-                    settings.first_hessian_perturbation
-                } else {
-                    (settings.perturb_dec_fact * self.delta_w_last)
-                        .max(settings.min_hessian_perturbation)
-                };
-            } else if self.delta_w_last == 0.0 || 1e5 * self.delta_w_last < self.delta_w {
-                self.delta_w *= settings.perturb_inc_fact_first;
+            // Speculation: the next trial of the sequence is factored at the same time
+            // on the spare solver (on the second core, so it costs no wall time when
+            // the current trial succeeds, and saves a factorization when it fails).
+            let speculate = self.spare.is_some()
+                && next_delta_w(self.delta_w, self.delta_w_last, settings)
+                    <= settings.max_hessian_perturbation;
+            let (first, second) = if speculate {
+                let second_dw = next_delta_w(self.delta_w, self.delta_w_last, settings);
+                let (a, b) = self.factor_pair(st, hess, jac, self.delta_w, second_dw);
+                (a, Some((second_dw, b)))
             } else {
-                self.delta_w *= settings.perturb_inc_fact;
+                (self.factor_once(st, Some(hess), jac), None)
+            };
+            let inertia = first.map_err(StepFailure::Linear)?;
+            if self.is_correct(&inertia) {
+                return Ok(self.accept_inertia());
             }
+            let singular_now = inertia.zero > 0 && !singular_seen;
+            if singular_now {
+                self.on_singular(mu, settings);
+                singular_seen = true;
+            }
+            self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
             if self.delta_w > settings.max_hessian_perturbation {
                 self.delta_w = 0.0;
                 return Err(StepFailure::PerturbationTooLarge);
             }
+            // The speculative trial is the next one only if δc did not change.
+            if let (Some((second_dw, second)), false) = (second, singular_now) {
+                debug_assert_eq!(second_dw, self.delta_w);
+                let inertia = second.map_err(StepFailure::Linear)?;
+                if self.is_correct(&inertia) {
+                    self.promote_spare(st, second_dw);
+                    return Ok(self.accept_inertia());
+                }
+                if inertia.zero > 0 && !singular_seen {
+                    self.on_singular(mu, settings);
+                    singular_seen = true;
+                }
+                self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
+                if self.delta_w > settings.max_hessian_perturbation {
+                    self.delta_w = 0.0;
+                    return Err(StepFailure::PerturbationTooLarge);
+                }
+            }
         }
+    }
+
+    /// Whether the inertia is `(n, m, 0)`.
+    fn is_correct(&self, inertia: &crate::linalg::Inertia) -> bool {
+        inertia.zero == 0 && inertia.positive == self.n && inertia.negative == self.m
+    }
+
+    /// Book-keeping of a factorization with the right inertia.
+    fn accept_inertia(&mut self) {
+        if self.delta_w > 0.0 {
+            self.delta_w_last = self.delta_w;
+            self.perturbed_streak += 1;
+        } else {
+            self.perturbed_streak = 0;
+        }
+        self.factored = true;
+    }
+
+    /// A singular matrix: Ipopt perturbs the constraint block; ours is already
+    /// regularized for the factorization, so make the target match Ipopt's δc.
+    fn on_singular(&mut self, mu: f64, settings: &Settings) {
+        self.delta_c_target = settings.jacobian_regularization_value
+            * mu.powf(settings.jacobian_regularization_exponent);
+        self.delta_c = self.delta_c.max(self.delta_c_target);
     }
 
     /// Solves the Newton system for right-hand sides `r_w` (length n + ns) and `r_y`
@@ -362,8 +474,10 @@ impl Kkt {
             let k_norm = match self.target_norm {
                 Some(v) => v,
                 None => {
-                    let (merged, sums) = &mut self.norm_scratch;
-                    let v = self.pattern.inf_norm(&self.target, merged, sums)?;
+                    // the one-pass bound: the ratio only decides when to stop refining
+                    let v = self
+                        .pattern
+                        .inf_norm_bound(&self.target, &mut self.norm_scratch)?;
                     self.target_norm = Some(v);
                     v
                 }
@@ -399,6 +513,23 @@ impl Kkt {
     /// Dimensions (for the header).
     pub(crate) fn dims(&self) -> (usize, usize, usize, usize) {
         (self.n, self.m, self.nnz_h, self.nnz_j)
+    }
+}
+
+/// The next δw of Algorithm IC after a trial with `dw` failed: the first
+/// perturbation (or `κw⁻ · δw_last`) after `δw = 0`, then growth by `κw⁺` (`κ̄w⁺`
+/// while no earlier perturbation is known or the trial is far above it).
+fn next_delta_w(dw: f64, dw_last: f64, settings: &Settings) -> f64 {
+    if dw == 0.0 {
+        if dw_last == 0.0 {
+            settings.first_hessian_perturbation
+        } else {
+            (settings.perturb_dec_fact * dw_last).max(settings.min_hessian_perturbation)
+        }
+    } else if dw_last == 0.0 || 1e5 * dw_last < dw {
+        dw * settings.perturb_inc_fact_first
+    } else {
+        dw * settings.perturb_inc_fact
     }
 }
 

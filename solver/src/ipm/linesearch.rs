@@ -68,7 +68,14 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         true
     }
 
-    /// The acceptance test: `Some(is_f_type)` if the trial (θ, φ) is accepted.
+    /// The acceptance test: `Some(is_f_type)` if the trial (θ, φ) is accepted, where
+    /// `is_f_type` says whether the step satisfies both the switching condition and
+    /// the Armijo condition (then the filter is not augmented, Algorithm A step A-7).
+    ///
+    /// Which test accepts the point depends on θ_min as well: Armijo when the
+    /// switching condition holds and θ ≤ θ_min, sufficient decrease of θ or φ
+    /// otherwise. The filter update does not: a point accepted by sufficient decrease
+    /// whose step also satisfies switching and Armijo leaves the filter unchanged.
     fn trial_acceptable(&self, alpha: f64, theta: f64, phi: f64, r: &Reference) -> Option<bool> {
         let s = &self.settings;
         if !theta.is_finite() || !phi.is_finite() || theta > self.theta_max {
@@ -82,12 +89,11 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         }
         let switching =
             r.gd < 0.0 && alpha * (-r.gd).powf(s.s_phi) > s.delta * r.theta.powf(s.s_theta);
-        let f_type = switching && r.theta <= self.theta_min;
-        let ok = if f_type {
-            // Armijo, with Ipopt's tolerance for round-off in φ
-            phi - (r.phi + s.eta_phi * alpha * r.gd) <= 100.0 * f64::EPSILON * r.phi.abs().max(1.0)
+        // Armijo on φ, with Ipopt's round-off allowance (Compare_le: 10 ε |reference|)
+        let armijo = phi - (r.phi + s.eta_phi * alpha * r.gd) <= 10.0 * f64::EPSILON * r.phi.abs();
+        let ok = if switching && r.theta <= self.theta_min {
+            armijo
         } else {
-            // with Ipopt's round-off allowance (Compare_le: 10 ε |reference|)
             let eps_phi = 10.0 * f64::EPSILON * r.phi.abs();
             let eps_theta = 10.0 * f64::EPSILON * r.theta;
             theta <= (1.0 - s.gamma_theta) * r.theta + eps_theta
@@ -96,7 +102,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if !ok || !self.filter.acceptable(theta, phi) {
             return None;
         }
-        Some(f_type)
+        Some(switching && armijo)
     }
 
     /// α_min of the paper (eq. 23) with the safety factor γ_α.

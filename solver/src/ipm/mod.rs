@@ -160,7 +160,9 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             presolve::Presolve::default()
         };
-        let kkt = Kkt::new(&st, factory(), &settings)
+        let spare =
+            (settings.speculative_inertia_trials && rayon::current_num_threads() > 1).then(factory);
+        let kkt = Kkt::new(&st, factory(), spare, &settings)
             .map_err(|e| SetupError::LinearSolver(e.to_string()))?;
         let nlp = Evaluator::new(problem, st.n, st.m);
         let (nw, m, n) = (st.nw, st.m, st.n);

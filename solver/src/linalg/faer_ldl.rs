@@ -122,6 +122,20 @@ struct Analysis {
     factored: bool,
 }
 
+/// Whether every value is finite, in a form the compiler vectorizes: `v · 0` is `0`
+/// for finite `v` and NaN for ±∞ and NaN, and NaN survives the sums.
+fn all_finite(values: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 8];
+    let mut chunks = values.chunks_exact(8);
+    for chunk in &mut chunks {
+        for (l, v) in lanes.iter_mut().zip(chunk) {
+            *l += v * 0.0;
+        }
+    }
+    let tail: f64 = chunks.remainder().iter().map(|v| v * 0.0).sum();
+    (lanes.iter().sum::<f64>() + tail) == 0.0
+}
+
 /// Marks a CSC position that no caller entry fills.
 const NO_SOURCE: u32 = u32::MAX;
 
@@ -412,16 +426,16 @@ impl KktSolver for FaerLdl {
         for &(p, k) in &a.extra_sources {
             csc[p as usize] += values[k as usize];
         }
-        let mut scale = 0.0f64;
-        let mut finite = true;
-        for v in csc.iter() {
-            finite &= v.is_finite();
-            scale = scale.max(v.abs());
-        }
         // Two infinities of opposite sign summed into one slot give NaN, also caught.
-        if !finite {
+        if !all_finite(csc) {
             return Err(LinSolveError::NonFinite);
         }
+        // The scale is needed only for a nonzero zero-pivot tolerance.
+        let scale = if tol > 0.0 {
+            csc.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+        } else {
+            0.0
+        };
         if a.dim == 0 {
             a.factored = true;
             return Ok(Inertia::default());

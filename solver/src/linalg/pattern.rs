@@ -107,6 +107,26 @@ impl SymmetricLower {
         Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
     }
 
+    /// An upper bound of `‖K‖∞` in one pass over the entries: the largest row sum of
+    /// `|v|` with duplicated entries *not* summed first (equal to `‖K‖∞` when no
+    /// duplicates partly cancel). `sums` is scratch (resized as needed).
+    pub fn inf_norm_bound(
+        &self,
+        values: &[f64],
+        sums: &mut Vec<f64>,
+    ) -> Result<f64, LinSolveError> {
+        self.check_values(values)?;
+        sums.clear();
+        sums.resize(self.dim, 0.0);
+        for (&(r, c), &v) in self.entries32.iter().zip(values) {
+            sums[r as usize] += v.abs();
+            if r != c {
+                sums[c as usize] += v.abs();
+            }
+        }
+        Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
+    }
+
     /// Dimension of the (square) matrix.
     pub fn dim(&self) -> usize {
         self.dim
