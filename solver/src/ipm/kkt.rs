@@ -278,12 +278,10 @@ impl Kkt {
         let (sigma, dc) = (self.sigma.as_slice(), self.delta_c);
         let (main_values, main_solver) = (&mut self.values, &mut self.solver);
         let t = Instant::now();
-        let (first, second) = rayon::join(
-            || {
-                Self::fill_into(main_values, st, masks, sigma, Some(hess), jac, dw_first, dc);
-                main_solver.factor(main_values)
-            },
-            || {
+        // The first trial runs on this thread (its data are in this core's cache), the
+        // second on a scoped thread.
+        let (first, second) = std::thread::scope(|scope| {
+            let spare_job = scope.spawn(|| {
                 Self::fill_into(
                     &mut spare.values,
                     st,
@@ -295,8 +293,16 @@ impl Kkt {
                     dc,
                 );
                 spare.solver.factor(&spare.values)
-            },
-        );
+            });
+            Self::fill_into(main_values, st, masks, sigma, Some(hess), jac, dw_first, dc);
+            let first = main_solver.factor(main_values);
+            let second = spare_job.join().unwrap_or_else(|_| {
+                Err(LinSolveError::Backend(
+                    "the speculative factorization panicked".into(),
+                ))
+            });
+            (first, second)
+        });
         self.time += t.elapsed();
         self.n_factorizations += 2;
         self.delta_w = dw_first;
