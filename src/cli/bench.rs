@@ -777,7 +777,7 @@ fn summary_lines(rows: &[Row], variants: &[Variant]) -> Vec<String> {
                         if p.mean_t() <= o.mean_t() {
                             not_slower += 1;
                         } else {
-                            slower.push(format!("{scene} ({g:+.1} %)"));
+                            slower.push(format!("{scene} ({g:+.2} %)"));
                         }
                     }
                 }
