@@ -100,10 +100,17 @@ fn table_1_has_a_row_per_scene_and_model_and_the_improvement_columns() {
     let success = column(&header, "success");
     assert!(rows.iter().all(|r| r[success] == "0/1"), "{text}");
     // Two iterations solve nothing: every run is listed with its trial.
-    assert!(text.contains("Failed runs (6):"), "{text}");
+    assert!(text.contains("Failed runs (6), by scene"), "{text}");
     assert!(
-        text.contains("- maze_2 agnostic trial 0 (unperturbed): max_iterations after 2 iterations"),
+        text.contains("- maze_2 agnostic: trial 0 (1/1): max_iterations after 2 iterations"),
         "{text}"
+    );
+    // stderr lists every run.
+    assert!(
+        stderr(&out)
+            .contains("  maze_2 agnostic trial 0 (unperturbed): max_iterations after 2 iterations"),
+        "{}",
+        stderr(&out)
     );
 }
 
@@ -154,8 +161,20 @@ fn table_3_rows_are_scene_by_variant_with_on_against_off() {
         text.contains("velocity-init=on against velocity-init=off: mean % change in iterations"),
         "{text}"
     );
-    assert!(text.contains("Failed runs (4):"), "{text}");
-    assert!(text.contains("trial 1 (--seed 1)"), "{text}");
+    assert!(text.contains("Failed runs (4), by scene"), "{text}");
+    assert!(
+        text.contains(
+            "- maze_7 polyfly velocity-init=off: all 2 trials: max_iterations after 2 iterations"
+        ),
+        "{text}"
+    );
+    assert!(
+        stderr(&out).contains(
+            "  maze_7 polyfly velocity-init=on trial 1 (--seed 1): max_iterations after 2 iterations"
+        ),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

@@ -258,23 +258,78 @@ impl Run {
     }
 
     /// Why the run is not a success, or not collision-free between the knots (`None`
-    /// for a continuous success).
-    fn failure(&self) -> Option<String> {
+    /// for a continuous success): the status, what is measured and its value.
+    fn failure(&self) -> Option<Failure> {
+        let failure = |status: &str, measure, value| {
+            Some(Failure {
+                status: status.to_string(),
+                measure,
+                value,
+            })
+        };
         match &self.summary {
-            None => Some("error (see stderr)".to_string()),
+            None => failure("error", Measure::Error, f64::NAN),
             Some(s) if !is_solved(s) => {
-                Some(format!("{} after {} iterations", s.status, s.iterations))
+                failure(&s.status, Measure::Iterations, s.iterations as f64)
             }
-            Some(s) if !self.is_success() => Some(format!(
-                "{} but collides at the knots (knot clearance {:.4} m)",
-                s.status, s.min_clearance_knots_m
-            )),
-            Some(s) if !s.collision_free => Some(format!(
-                "{}, collision-free at the knots, but collides between them (continuous \
-                 clearance {:.4} m)",
-                s.status, s.min_clearance_continuous_m
-            )),
+            Some(s) if !self.is_success() => {
+                failure(&s.status, Measure::KnotClearance, s.min_clearance_knots_m)
+            }
+            Some(s) if !s.collision_free => failure(
+                &s.status,
+                Measure::ContinuousClearance,
+                s.min_clearance_continuous_m,
+            ),
             Some(_) => None,
+        }
+    }
+}
+
+/// What a [`Failure`] reports.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Measure {
+    /// The planner returned an error (reported on stderr).
+    Error,
+    /// Not solved: the iterations it stopped after.
+    Iterations,
+    /// Solved, but the smallest clearance at the knots (m) is ≤ 0.
+    KnotClearance,
+    /// A success whose smallest continuous clearance (m) is ≤ 0.
+    ContinuousClearance,
+}
+
+/// Why a run is not a (continuous) success.
+#[derive(Debug, Clone, PartialEq)]
+struct Failure {
+    status: String,
+    measure: Measure,
+    value: f64,
+}
+
+impl Failure {
+    /// `what VALUE` of one run, or `what A … B` of several.
+    fn describe(&self, lo: f64, hi: f64) -> String {
+        let range = |digits: usize, unit: &str| {
+            if lo == hi {
+                format!("{lo:.digits$}{unit}")
+            } else {
+                format!("{lo:.digits$} … {hi:.digits$}{unit}")
+            }
+        };
+        match self.measure {
+            Measure::Error => format!("{} (see stderr)", self.status),
+            Measure::Iterations => format!("{} after {} iterations", self.status, range(0, "")),
+            Measure::KnotClearance => format!(
+                "{} but collides at the knots (knot clearance {})",
+                self.status,
+                range(4, " m")
+            ),
+            Measure::ContinuousClearance => format!(
+                "{}, collision-free at the knots, but collides between them (continuous \
+                 clearance {})",
+                self.status,
+                range(4, " m")
+            ),
         }
     }
 }
@@ -552,44 +607,82 @@ fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
     (n > 0).then(|| sum / n as f64)
 }
 
-/// `scene model [variant] trial k: why`, one per run that `keep` selects and that is
-/// not a continuous success.
-fn listed_runs(rows: &[Row], keep: impl Fn(&Run) -> bool) -> Vec<String> {
-    let mut out = Vec::new();
+/// The runs that `keep` selects and that are not continuous successes: one line per
+/// run (`scene model [variant] trial k (...): why`), and grouped per scene × model ×
+/// variant and kind of failure (`scene model [variant]: trials 0, 3 (2/10): why, range`).
+fn listed_runs(rows: &[Row], keep: impl Fn(&Run) -> bool) -> (Vec<String>, Vec<String>) {
+    let mut each = Vec::new();
+    let mut grouped = Vec::new();
     for row in rows {
+        let name = format!(
+            "{} {}{}{}",
+            row.scene,
+            row.model,
+            if row.variant.is_empty() { "" } else { " " },
+            row.variant
+        );
+        let mut groups: Vec<(Failure, Vec<usize>, Vec<f64>)> = Vec::new();
         for run in row.runs.iter().filter(|r| keep(r)) {
-            if let Some(why) = run.failure() {
-                out.push(format!(
-                    "{} {}{}{} {}: {why}",
-                    row.scene,
-                    row.model,
-                    if row.variant.is_empty() { "" } else { " " },
-                    row.variant,
-                    trial_label(run.trial)
-                ));
+            let Some(f) = run.failure() else { continue };
+            each.push(format!(
+                "{name} {}: {}",
+                trial_label(run.trial),
+                f.describe(f.value, f.value)
+            ));
+            let same = |g: &&mut (Failure, Vec<usize>, Vec<f64>)| {
+                g.0.status == f.status && g.0.measure == f.measure
+            };
+            match groups.iter_mut().find(same) {
+                Some(g) => {
+                    g.1.push(run.trial);
+                    g.2.push(f.value);
+                }
+                None => groups.push((f.clone(), vec![run.trial], vec![f.value])),
             }
         }
+        for (f, trials, values) in groups {
+            let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let which = if trials.len() == row.runs.len() && trials.len() > 1 {
+                format!("all {} trials", trials.len())
+            } else {
+                let list: Vec<String> = trials.iter().map(|t| t.to_string()).collect();
+                format!(
+                    "trial{} {} ({}/{})",
+                    if trials.len() == 1 { "" } else { "s" },
+                    list.join(", "),
+                    trials.len(),
+                    row.runs.len()
+                )
+            };
+            grouped.push(format!("{name}: {which}: {}", f.describe(lo, hi)));
+        }
     }
-    out
+    (each, grouped)
 }
 
-/// Prints `title (K):` and the runs, or `title: none.`; to stdout as a Markdown list,
-/// or to stderr indented.
-fn print_runs(title: &str, runs: &[String], markdown: bool) {
+/// Prints the runs: grouped to stdout as a Markdown list under `title (K):` (or
+/// `title: none.`), or one per run to stderr.
+fn print_runs(title: &str, runs: &(Vec<String>, Vec<String>), markdown: bool) {
+    let (each, grouped) = runs;
     if markdown {
         say!();
-        if runs.is_empty() {
+        if each.is_empty() {
             say!("{title}: none.");
         } else {
-            say!("{title} ({}):", runs.len());
+            say!(
+                "{title} ({}), by scene, model and variant (trial k = `--seed k`, trial 0 \
+                 the unperturbed guess):",
+                each.len()
+            );
             say!();
-            for f in runs {
+            for f in grouped {
                 say!("- {f}");
             }
         }
-    } else if !runs.is_empty() {
-        eprintln!("{} ({}):", title.to_lowercase(), runs.len());
-        for f in runs {
+    } else if !each.is_empty() {
+        eprintln!("{} ({}):", title.to_lowercase(), each.len());
+        for f in each {
             eprintln!("  {f}");
         }
     }
