@@ -23,6 +23,7 @@ fn inertia(positive: usize, negative: usize, zero: usize) -> Inertia {
 fn faer_kinds() -> Vec<FaerLdl> {
     let mut out = Vec::new();
     for kind in [
+        FactorKind::Cached,
         FactorKind::Auto,
         FactorKind::Simplicial,
         FactorKind::Supernodal,

@@ -190,11 +190,12 @@ fn dominant_case() -> impl Strategy<Value = (Triplets, Inertia)> {
         })
 }
 
-/// faer backend settings: simplicial / supernodal / automatic, and with or without
+/// faer backend settings: cached / simplicial / supernodal / automatic, and with or without
 /// the pre-permuted matrix storage.
 fn kind_strategy() -> impl Strategy<Value = FaerLdlOptions> {
     (
         prop_oneof![
+            Just(FactorKind::Cached),
             Just(FactorKind::Auto),
             Just(FactorKind::Simplicial),
             Just(FactorKind::Supernodal)

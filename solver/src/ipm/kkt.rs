@@ -20,7 +20,7 @@
 
 use super::structure::{RowKind, Structure};
 use crate::linalg::{
-    refine_with_norm, KktSolver, LinSolveError, RefineScratch, RefineSettings, SymmetricLower,
+    refine_operator, KktSolver, LinSolveError, RefineScratch, RefineSettings, SymmetricLower,
 };
 use crate::settings::Settings;
 use std::time::{Duration, Instant};
@@ -51,7 +51,10 @@ pub(crate) struct Kkt {
     /// 0 for Jacobian entries of fixed variables or free rows, 1 otherwise.
     pub(super) jac_mask: Vec<f64>,
     values: Vec<f64>,
-    target: Vec<f64>,
+    /// The refinement target's constraint diagonal: the target is `values` except on
+    /// these `m` entries (Ipopt's δc instead of the factorization's), so only they
+    /// are stored.
+    target_diagonal: Vec<f64>,
     /// `‖target‖∞`, computed at the first solve after each factorization (it costs
     /// as much as a matrix-vector product, and most factorizations are only probes
     /// of the inertia that are never solved with).
@@ -143,7 +146,7 @@ impl Kkt {
                 })
                 .collect(),
             values: vec![0.0; total],
-            target: vec![0.0; total],
+            target_diagonal: vec![0.0; m],
             target_norm: None,
             norm_scratch: Vec::new(),
             solver,
@@ -241,10 +244,8 @@ impl Kkt {
     /// The refinement target from `values`: it differs only on the constraint
     /// diagonal (Ipopt's δc instead of the factorization's).
     fn set_target(&mut self, st: &Structure) {
-        self.target.copy_from_slice(&self.values);
-        let off = self.values.len() - st.m;
         for j in 0..st.m {
-            self.target[off + j] = match st.row_kind[j] {
+            self.target_diagonal[j] = match st.row_kind[j] {
                 RowKind::Eq => -self.delta_c_target,
                 RowKind::Ineq(k) => {
                     -(self.delta_c_target + 1.0 / (self.sigma[st.n + k] + self.delta_w))
@@ -256,7 +257,7 @@ impl Kkt {
     }
 
     /// Factors the matrices of two inertia trials at once, `δw = dw_first` into the
-    /// main solver and `δw = dw_second` into the spare, on two rayon threads. The
+    /// main solver and `δw = dw_second` into the spare, on two threads. The
     /// refinement target is set for the first; [`Kkt::promote_spare`] makes the second
     /// current. Both factorizations are exactly the ones the sequential loop would
     /// compute, so the iterates do not depend on whether the trials ran in parallel.
@@ -477,24 +478,37 @@ impl Kkt {
         let t = Instant::now();
         self.sol.copy_from_slice(&self.b);
         let r = (|| {
+            let off = self.values.len() - self.m;
+            let (n, values, target_diagonal) = (self.n, &self.values, &self.target_diagonal);
             let k_norm = match self.target_norm {
                 Some(v) => v,
                 None => {
                     // the one-pass bound: the ratio only decides when to stop refining
-                    let v = self
-                        .pattern
-                        .inf_norm_bound(&self.target, &mut self.norm_scratch)?;
+                    let sums = &mut self.norm_scratch;
+                    self.pattern.abs_row_sums_bound(values, sums)?;
+                    for (j, &t) in target_diagonal.iter().enumerate() {
+                        sums[n + j] += t.abs() - values[off + j].abs();
+                    }
+                    let v = sums.iter().fold(0.0f64, |m, v| m.max(*v));
                     self.target_norm = Some(v);
                     v
                 }
             };
             self.solver.solve_in_place(&mut self.sol)?;
-            refine_with_norm(
+            let (pattern, b) = (&self.pattern, &self.b);
+            // r = b − K_target x = (b − K x) − (K_target − K) x, the difference diagonal
+            let residual = |x: &[f64], r: &mut [f64]| {
+                pattern.residual(values, x, b, r)?;
+                for (j, &t) in target_diagonal.iter().enumerate() {
+                    r[n + j] -= (t - values[off + j]) * x[n + j];
+                }
+                Ok(())
+            };
+            refine_operator(
                 &mut *self.solver,
-                &self.pattern,
-                &self.target,
+                residual,
                 k_norm,
-                &self.b,
+                b,
                 &mut self.sol,
                 &self.refine_settings,
                 &mut self.scratch,

@@ -171,6 +171,11 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if self.is_restoration {
             return Some(Exit::Status(SolveStatus::RestorationFailed));
         }
+        // As Ipopt: restoration called at a point that meets the acceptable
+        // tolerances stops there ("restoration phase called at acceptable point").
+        if self.current_is_acceptable() {
+            return Some(Exit::Status(SolveStatus::SolvedToAcceptableLevel));
+        }
         let st = &self.st;
         let (n, m) = (st.n, st.m);
         let theta_r = self.res.theta;

@@ -13,14 +13,20 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side, Spec};
 
+use super::cached_ldl::CachedLdl;
 use super::pattern::{count_signs, validate_pattern};
 use super::{Inertia, KktSolver, LinSolveError};
 
 /// Which numeric kernel faer uses, chosen once in [`KktSolver::analyze`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum FactorKind {
-    /// faer's rule: supernodal when flops / nnz(L) is large, simplicial otherwise.
+    /// faer's AMD ordering and this crate's up-looking kernel whose row patterns are
+    /// computed once at `analyze` (see `cached_ldl.rs`): every factorization is then
+    /// arithmetic on fixed 32-bit index arrays. The fastest on the interior-point
+    /// KKT matrices of this project (OCP-shaped, tiny supernodes).
     #[default]
+    Cached,
+    /// faer's rule: supernodal when flops / nnz(L) is large, simplicial otherwise.
     Auto,
     /// Column-by-column (up-looking) factorization; best for KKT matrices whose
     /// supernodes are tiny (OCP-shaped problems).
@@ -70,7 +76,7 @@ impl Default for FaerLdlOptions {
         let amd = amd::Control::default();
         Self {
             zero_pivot_tolerance: 0.0,
-            kind: FactorKind::Auto,
+            kind: FactorKind::Cached,
             threads: Threads::Sequential,
             amd_dense: amd.dense,
             amd_aggressive: amd.aggressive,
@@ -118,6 +124,12 @@ struct Analysis {
     l_values: Vec<f64>,
     /// Scratch for both the numeric factorization and the solve.
     mem: MemBuffer,
+    /// The cached-pattern kernel ([`FactorKind::Cached`]); `l_values` is unused then.
+    cached: Option<CachedLdl>,
+    /// `inverse[i]`: position of the caller's index `i` in the elimination order.
+    inverse: Vec<usize>,
+    /// Permuted right-hand side of the cached kernel's solve.
+    permuted_rhs: Vec<f64>,
     /// Whether `l_values` holds a complete, nonsingular factor of the last values.
     factored: bool,
 }
@@ -238,7 +250,10 @@ impl FaerLdl {
 
     /// Number of stored entries of the factor L (including D), after `analyze`.
     pub fn factor_nnz(&self) -> Option<usize> {
-        self.analysis.as_ref().map(|a| a.l_values.len())
+        self.analysis.as_ref().map(|a| match &a.cached {
+            Some(kernel) => kernel.factor_nnz(),
+            None => a.l_values.len(),
+        })
     }
 
     /// Number of distinct entries of the lower triangle (with the diagonal), after `analyze`.
@@ -267,6 +282,9 @@ impl FaerLdl {
         let a = self.analysis.as_ref()?;
         if !a.factored {
             return None;
+        }
+        if let Some(kernel) = &a.cached {
+            return Some(kernel.pivots().to_vec());
         }
         let mut d = Vec::with_capacity(a.dim);
         for_each_pivot(&a.symbolic, &a.l_values, |x| d.push(x));
@@ -308,9 +326,10 @@ impl KktSolver for FaerLdl {
         let nnz = pattern.row_idx().len();
         let mat = SparseColMat::new(pattern, vec![0.0; nnz]);
 
+        let cached_kernel = self.options.kind == FactorKind::Cached;
         let threshold = match self.options.kind {
             FactorKind::Auto => SupernodalThreshold::AUTO,
-            FactorKind::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
+            FactorKind::Simplicial | FactorKind::Cached => SupernodalThreshold::FORCE_SIMPLICIAL,
             FactorKind::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
         };
         let params = CholeskySymbolicParams {
@@ -336,11 +355,11 @@ impl KktSolver for FaerLdl {
         // Optionally store the matrix already permuted into the elimination order and
         // in the triangle the numeric kernel reads (upper for simplicial, lower for
         // supernodal), so that `factor` skips faer's per-call permutation pass.
-        let (mat, slot, prepermuted) = if self.options.prepermute {
-            let inverse: Vec<usize> = match symbolic.perm() {
-                Some(perm) => perm.arrays().1.to_vec(),
-                None => (0..dim).collect(),
-            };
+        let inverse: Vec<usize> = match symbolic.perm() {
+            Some(perm) => perm.arrays().1.to_vec(),
+            None => (0..dim).collect(),
+        };
+        let (mat, slot, prepermuted) = if self.options.prepermute || cached_kernel {
             let upper = matches!(symbolic.raw(), SymbolicCholeskyRaw::Simplicial(_));
             let permuted = rows.iter().zip(cols).map(|(&r, &c)| {
                 let (pr, pc) = (inverse[r], inverse[c]);
@@ -380,7 +399,18 @@ impl KktSolver for FaerLdl {
         let mem = MemBuffer::try_new(scratch).map_err(|_| {
             LinSolveError::Backend("cannot allocate the factorization workspace".into())
         })?;
-        let l_values = vec![0.0; symbolic.len_val()];
+        let cached = if cached_kernel {
+            let csc = mat.symbolic();
+            Some(CachedLdl::analyze(dim, csc.col_ptr(), csc.row_idx())?)
+        } else {
+            None
+        };
+        // the cached kernel keeps its own factor storage
+        let l_values = if cached.is_some() {
+            Vec::new()
+        } else {
+            vec![0.0; symbolic.len_val()]
+        };
         let (first_source, extra_sources) = gather_of(&slot, mat.val().len())?;
         self.analysis = Some(Analysis {
             dim,
@@ -392,6 +422,9 @@ impl KktSolver for FaerLdl {
             symbolic,
             l_values,
             mem,
+            cached,
+            inverse,
+            permuted_rhs: vec![0.0; dim],
             factored: false,
         });
         Ok(())
@@ -441,6 +474,20 @@ impl KktSolver for FaerLdl {
             return Ok(Inertia::default());
         }
 
+        if let Some(kernel) = a.cached.as_mut() {
+            let csc = a.mat.symbolic();
+            let (col_ptr, row_idx) = (csc.col_ptr(), csc.row_idx());
+            if !kernel.factor(col_ptr, row_idx, a.mat.val()) {
+                return Ok(Inertia {
+                    positive: 0,
+                    negative: 0,
+                    zero: 1,
+                });
+            }
+            let inertia = count_signs(kernel.pivots().iter().copied(), tol * scale);
+            a.factored = inertia.zero == 0;
+            return Ok(inertia);
+        }
         let result = if a.prepermuted {
             let stack = MemStack::new(&mut a.mem);
             match a.symbolic.raw() {
@@ -521,6 +568,17 @@ impl KktSolver for FaerLdl {
             return Ok(());
         }
         let dim = a.dim;
+        if let Some(kernel) = &a.cached {
+            let y = &mut a.permuted_rhs;
+            for (i, &v) in rhs.iter().enumerate() {
+                y[a.inverse[i]] = v;
+            }
+            kernel.solve_in_place(y);
+            for (i, v) in rhs.iter_mut().enumerate() {
+                *v = y[a.inverse[i]];
+            }
+            return Ok(());
+        }
         let ldlt = LdltRef::<usize, f64>::new(&a.symbolic, &a.l_values);
         let rhs_mat = MatMut::from_column_major_slice_mut(rhs, dim, 1);
         ldlt.solve_in_place_with_conj(Conj::No, rhs_mat, par, MemStack::new(&mut a.mem));

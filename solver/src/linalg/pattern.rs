@@ -115,6 +115,17 @@ impl SymmetricLower {
         values: &[f64],
         sums: &mut Vec<f64>,
     ) -> Result<f64, LinSolveError> {
+        self.abs_row_sums_bound(values, sums)?;
+        Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
+    }
+
+    /// The row sums behind [`inf_norm_bound`](Self::inf_norm_bound), into `sums`
+    /// (length `dim`).
+    pub fn abs_row_sums_bound(
+        &self,
+        values: &[f64],
+        sums: &mut Vec<f64>,
+    ) -> Result<(), LinSolveError> {
         self.check_values(values)?;
         sums.clear();
         sums.resize(self.dim, 0.0);
@@ -124,7 +135,7 @@ impl SymmetricLower {
                 sums[c as usize] += v.abs();
             }
         }
-        Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
+        Ok(())
     }
 
     /// Dimension of the (square) matrix.

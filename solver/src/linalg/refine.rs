@@ -97,13 +97,39 @@ pub fn refine_with_norm<S: KktSolver + ?Sized>(
     scratch: &mut RefineScratch,
 ) -> Result<RefineOutcome, LinSolveError> {
     let n = matrix.dim();
-    if values.len() != matrix.nnz() || b.len() != n || x.len() != n {
+    if values.len() != matrix.nnz() {
         return Err(LinSolveError::Usage(format!(
-            "refine: {} values, b of length {}, x of length {} for a {n}×{n} matrix with {} entries",
+            "refine: {} values for a {n}×{n} matrix with {} entries",
             values.len(),
-            b.len(),
-            x.len(),
             matrix.nnz()
+        )));
+    }
+    let residual = |x: &[f64], r: &mut [f64]| matrix.residual(values, x, b, r);
+    refine_operator(solver, residual, k_norm, b, x, settings, scratch)
+}
+
+/// [`refine`] against a matrix given as an operator: `residual(x, r)` writes
+/// `r = b − K x`, and `k_norm` is `‖K‖∞` (or an upper bound). Lets a caller refine
+/// against a matrix that differs from the stored values in a few entries without
+/// storing a modified copy.
+pub fn refine_operator<S, F>(
+    solver: &mut S,
+    mut residual_of: F,
+    k_norm: f64,
+    b: &[f64],
+    x: &mut [f64],
+    settings: &RefineSettings,
+    scratch: &mut RefineScratch,
+) -> Result<RefineOutcome, LinSolveError>
+where
+    S: KktSolver + ?Sized,
+    F: FnMut(&[f64], &mut [f64]) -> Result<(), LinSolveError>,
+{
+    let n = b.len();
+    if x.len() != n {
+        return Err(LinSolveError::Usage(format!(
+            "refine: b of length {n}, x of length {}",
+            x.len()
         )));
     }
     if b.iter().chain(x.iter()).any(|v| !v.is_finite()) {
@@ -128,7 +154,7 @@ pub fn refine_with_norm<S: KktSolver + ?Sized>(
         }
     };
 
-    matrix.residual(values, x, b, residual)?;
+    residual_of(x, residual)?;
     let mut residual_inf = inf_norm(residual);
     let mut ratio = ratio_of(residual, x);
     if !ratio.is_finite() {
@@ -148,7 +174,7 @@ pub fn refine_with_norm<S: KktSolver + ?Sized>(
         for (t, &xi) in correction.iter_mut().zip(x.iter()) {
             *t += xi;
         }
-        matrix.residual(values, correction, b, residual)?;
+        residual_of(correction, residual)?;
         let new_ratio = ratio_of(residual, correction);
         // No improvement (or a NaN ratio): keep x and stop.
         let improved = new_ratio < settings.improvement_factor * ratio;

@@ -1,0 +1,293 @@
+//! An up-looking sparse LDLᵀ kernel whose symbolic work is done once.
+//!
+//! faer's simplicial LDLᵀ recomputes the pattern of every row of L (an elimination
+//! tree walk) in each numeric factorization. An interior-point method factors the
+//! same pattern hundreds of times, so this kernel computes, once, the elimination
+//! tree, the pattern of every row of L in topological order, and the storage slot of
+//! every entry of L; each factorization is then arithmetic on fixed index arrays
+//! (32-bit, to halve the index traffic of this memory-bound loop).
+//!
+//! The algorithm is the classical up-looking factorization: row `k` of L solves
+//! `L[0..k, 0..k] D[0..k] l = A[0..k, k]` by a sparse triangular solve whose nonzero
+//! pattern is the set of elimination-tree ancestors of the rows of `A[0..k, k]`
+//! below `k`. There is no pivoting: the ordering is fixed (AMD, from faer), as in
+//! faer's kernels, and a zero pivot is reported as a singular matrix.
+
+use super::LinSolveError;
+
+/// Symbolic structure and numeric storage of the factorization of one pattern.
+///
+/// The matrix is given in the elimination order as the **upper** triangle in CSC
+/// form (column `k` holds the entries `(i, k)` with `i <= k`), without duplicates.
+#[derive(Clone, Debug)]
+pub(crate) struct CachedLdl {
+    dim: usize,
+    /// Column pointers of the strictly lower part of L.
+    l_col_ptr: Vec<usize>,
+    /// Row index of every entry of L, ascending within each column.
+    l_row: Vec<u32>,
+    /// `row_ptr[k]..row_ptr[k + 1]` indexes the pattern of row `k` of L.
+    row_ptr: Vec<usize>,
+    /// The columns `j < k` with `L[k, j] != 0`, per row, in topological order.
+    row_col: Vec<u32>,
+    /// Where `L[k, j]` of `row_col` is stored in `l_val`.
+    row_slot: Vec<u32>,
+    /// Values of the strictly lower part of L.
+    l_val: Vec<f64>,
+    /// The pivots D.
+    d: Vec<f64>,
+    /// Dense work vector of the row solves (all zero between rows).
+    work: Vec<f64>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl CachedLdl {
+    /// The symbolic analysis of the upper-triangle CSC pattern `(col_ptr, row_idx)`
+    /// of a `dim × dim` matrix. Errors if the pattern is not upper triangular or the
+    /// factor does not fit 32-bit indices.
+    pub(crate) fn analyze(
+        dim: usize,
+        col_ptr: &[usize],
+        row_idx: &[usize],
+    ) -> Result<Self, LinSolveError> {
+        if dim >= NONE as usize || col_ptr.len() != dim + 1 {
+            return Err(LinSolveError::InvalidPattern(format!(
+                "cached LDLᵀ: dimension {dim} with {} column pointers",
+                col_ptr.len()
+            )));
+        }
+        for k in 0..dim {
+            if let Some(&i) = row_idx[col_ptr[k]..col_ptr[k + 1]].iter().find(|&&i| i > k) {
+                return Err(LinSolveError::InvalidPattern(format!(
+                    "cached LDLᵀ: entry ({i}, {k}) below the diagonal of an upper CSC"
+                )));
+            }
+        }
+        // Elimination tree, with path compression through `ancestor`.
+        let mut parent = vec![NONE; dim];
+        let mut ancestor = vec![NONE; dim];
+        for k in 0..dim {
+            for &i in &row_idx[col_ptr[k]..col_ptr[k + 1]] {
+                let mut r = i;
+                while r < k {
+                    let next = ancestor[r];
+                    ancestor[r] = k as u32;
+                    if next == NONE {
+                        parent[r] = k as u32;
+                        break;
+                    }
+                    r = next as usize;
+                }
+            }
+        }
+        // Row patterns: the tree paths from each i of column k up to k, each path
+        // placed before the ones found earlier (children before their ancestors).
+        let mut mark = vec![NONE; dim];
+        let mut row_ptr = Vec::with_capacity(dim + 1);
+        let mut row_col: Vec<u32> = Vec::new();
+        let mut stack = vec![0u32; dim];
+        let mut path: Vec<u32> = Vec::new();
+        let mut col_count = vec![0usize; dim];
+        row_ptr.push(0);
+        for k in 0..dim {
+            mark[k] = k as u32;
+            let mut top = dim;
+            for &i in &row_idx[col_ptr[k]..col_ptr[k + 1]] {
+                let mut j = i;
+                path.clear();
+                while mark[j] != k as u32 {
+                    path.push(j as u32);
+                    mark[j] = k as u32;
+                    j = parent[j] as usize;
+                }
+                for &p in path.iter().rev() {
+                    top -= 1;
+                    stack[top] = p;
+                }
+            }
+            for &j in &stack[top..dim] {
+                col_count[j as usize] += 1;
+            }
+            row_col.extend_from_slice(&stack[top..dim]);
+            row_ptr.push(row_col.len());
+        }
+        let nnz: usize = col_count.iter().sum();
+        if nnz >= NONE as usize {
+            return Err(LinSolveError::InvalidPattern(format!(
+                "cached LDLᵀ: {nnz} entries in L exceed 32-bit indices"
+            )));
+        }
+        let mut l_col_ptr = Vec::with_capacity(dim + 1);
+        l_col_ptr.push(0);
+        for &c in &col_count {
+            l_col_ptr.push(l_col_ptr.last().copied().unwrap_or(0) + c);
+        }
+        // Rows are visited in increasing k, so each column's rows come out ascending.
+        let mut fill = l_col_ptr[..dim].to_vec();
+        let mut l_row = vec![0u32; nnz];
+        let mut row_slot = vec![0u32; nnz];
+        for k in 0..dim {
+            for t in row_ptr[k]..row_ptr[k + 1] {
+                let j = row_col[t] as usize;
+                l_row[fill[j]] = k as u32;
+                row_slot[t] = fill[j] as u32;
+                fill[j] += 1;
+            }
+        }
+        Ok(Self {
+            dim,
+            l_col_ptr,
+            l_row,
+            row_ptr,
+            row_col,
+            row_slot,
+            l_val: vec![0.0; nnz],
+            d: vec![0.0; dim],
+            work: vec![0.0; dim],
+        })
+    }
+
+    /// Entries of L (strictly lower) plus the pivots.
+    pub(crate) fn factor_nnz(&self) -> usize {
+        self.l_val.len() + self.dim
+    }
+
+    /// The pivots of the last factorization (elimination order).
+    pub(crate) fn pivots(&self) -> &[f64] {
+        &self.d
+    }
+
+    /// Numeric factorization of the values `values` of the analyzed pattern (same
+    /// `col_ptr` / `row_idx`). Returns `false` at a zero or non-finite pivot (the
+    /// matrix is singular as far as this unpivoted factorization can tell).
+    pub(crate) fn factor(&mut self, col_ptr: &[usize], row_idx: &[usize], values: &[f64]) -> bool {
+        let x = &mut self.work;
+        for k in 0..self.dim {
+            for p in col_ptr[k]..col_ptr[k + 1] {
+                x[row_idx[p]] += values[p];
+            }
+            let mut d = x[k];
+            x[k] = 0.0;
+            for t in self.row_ptr[k]..self.row_ptr[k + 1] {
+                let j = self.row_col[t] as usize;
+                let slot = self.row_slot[t] as usize;
+                let yj = x[j];
+                x[j] = 0.0;
+                let start = self.l_col_ptr[j];
+                // the entries of column j in the rows above k (computed already)
+                for (&i, &l) in self.l_row[start..slot].iter().zip(&self.l_val[start..slot]) {
+                    x[i as usize] -= l * yj;
+                }
+                let l_kj = yj / self.d[j];
+                d -= l_kj * yj;
+                self.l_val[slot] = l_kj;
+            }
+            if d == 0.0 || !d.is_finite() {
+                // leave the work vector clean for the next factorization
+                x.iter_mut().for_each(|v| *v = 0.0);
+                return false;
+            }
+            self.d[k] = d;
+        }
+        true
+    }
+
+    /// Solves `L D Lᵀ y = y` in place (elimination order).
+    pub(crate) fn solve_in_place(&self, y: &mut [f64]) {
+        let n = self.dim;
+        for j in 0..n {
+            let yj = y[j];
+            if yj != 0.0 {
+                let (a, b) = (self.l_col_ptr[j], self.l_col_ptr[j + 1]);
+                for (&i, &l) in self.l_row[a..b].iter().zip(&self.l_val[a..b]) {
+                    y[i as usize] -= l * yj;
+                }
+            }
+        }
+        for (v, d) in y.iter_mut().zip(&self.d) {
+            *v /= d;
+        }
+        for j in (0..n).rev() {
+            let (a, b) = (self.l_col_ptr[j], self.l_col_ptr[j + 1]);
+            let mut s = y[j];
+            for (&i, &l) in self.l_row[a..b].iter().zip(&self.l_val[a..b]) {
+                s -= l * y[i as usize];
+            }
+            y[j] = s;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Upper CSC of a dense symmetric matrix (entries with |a| > 0).
+    fn upper_csc(a: &[Vec<f64>]) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
+        let n = a.len();
+        let (mut cp, mut ri, mut v) = (vec![0], Vec::new(), Vec::new());
+        for k in 0..n {
+            for (i, row) in a.iter().enumerate().take(k + 1) {
+                if row[k] != 0.0 || i == k {
+                    ri.push(i);
+                    v.push(row[k]);
+                }
+            }
+            cp.push(ri.len());
+        }
+        (cp, ri, v)
+    }
+
+    #[test]
+    fn factors_and_solves_an_indefinite_arrow_matrix() {
+        // quasi-definite: [[4, 0, 1], [0, 3, 2], [1, 2, -5]] plus a chain
+        let a = vec![
+            vec![4.0, 0.0, 1.0, 0.0],
+            vec![0.0, 3.0, 2.0, 1.0],
+            vec![1.0, 2.0, -5.0, 0.0],
+            vec![0.0, 1.0, 0.0, 2.0],
+        ];
+        let (cp, ri, v) = upper_csc(&a);
+        let mut f = CachedLdl::analyze(4, &cp, &ri).unwrap();
+        assert!(f.factor(&cp, &ri, &v));
+        let negatives = f.pivots().iter().filter(|d| **d < 0.0).count();
+        assert_eq!(negatives, 1);
+        let x_true = [1.0, -2.0, 0.5, 3.0];
+        let mut b: Vec<f64> = a
+            .iter()
+            .map(|row| row.iter().zip(&x_true).map(|(p, q)| p * q).sum())
+            .collect();
+        f.solve_in_place(&mut b);
+        for (got, want) in b.iter().zip(&x_true) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+        // a second factorization with other values reuses the analysis
+        let v2: Vec<f64> = v.iter().map(|x| 2.0 * x).collect();
+        assert!(f.factor(&cp, &ri, &v2));
+        let mut b2: Vec<f64> = a
+            .iter()
+            .map(|row| row.iter().zip(&x_true).map(|(p, q)| 2.0 * p * q).sum())
+            .collect();
+        f.solve_in_place(&mut b2);
+        for (got, want) in b2.iter().zip(&x_true) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn zero_pivot_is_reported_and_leaves_the_kernel_usable() {
+        let a = vec![vec![0.0, 1.0], vec![1.0, 0.0]];
+        let (cp, ri, v) = upper_csc(&a);
+        let mut f = CachedLdl::analyze(2, &cp, &ri).unwrap();
+        assert!(!f.factor(&cp, &ri, &v));
+        let ok = [1.0, 1.0, 2.0];
+        assert!(f.factor(&cp, &ri, &ok));
+        assert_eq!(f.pivots(), &[1.0, 1.0]);
+    }
+
+    #[test]
+    fn lower_entries_are_rejected() {
+        assert!(CachedLdl::analyze(2, &[0, 1, 2], &[1, 1]).is_err());
+    }
+}
