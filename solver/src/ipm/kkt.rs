@@ -394,7 +394,8 @@ impl Kkt {
             };
             let inertia = first.map_err(StepFailure::Linear)?;
             if self.is_correct(&inertia) {
-                return Ok(self.accept_inertia());
+                self.accept_inertia();
+                return Ok(());
             }
             let singular_now = inertia.zero > 0 && !singular_seen;
             if singular_now {
@@ -412,7 +413,8 @@ impl Kkt {
                 let inertia = second.map_err(StepFailure::Linear)?;
                 if self.is_correct(&inertia) {
                     self.promote_spare(st, second_dw);
-                    return Ok(self.accept_inertia());
+                    self.accept_inertia();
+                    return Ok(());
                 }
                 if inertia.zero > 0 && !singular_seen {
                     self.on_singular(mu, settings);

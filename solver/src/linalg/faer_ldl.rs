@@ -151,9 +151,13 @@ fn all_finite(values: &[f64]) -> bool {
 /// Marks a CSC position that no caller entry fills.
 const NO_SOURCE: u32 = u32::MAX;
 
+/// The gather arrays of [`Analysis`]: first source per CSC position, then the extra
+/// `(position, entry)` pairs.
+type Gather = (Vec<u32>, Vec<(u32, u32)>);
+
 /// Turns the scatter map `slot` (caller entry → CSC position) into the gather arrays
 /// of [`Analysis`]. Errors if the counts do not fit in `u32`.
-fn gather_of(slot: &[usize], nnz: usize) -> Result<(Vec<u32>, Vec<(u32, u32)>), LinSolveError> {
+fn gather_of(slot: &[usize], nnz: usize) -> Result<Gather, LinSolveError> {
     if slot.len() >= NO_SOURCE as usize || nnz >= NO_SOURCE as usize {
         return Err(LinSolveError::InvalidPattern(format!(
             "{} entries ({nnz} distinct) exceed the supported maximum {}",
