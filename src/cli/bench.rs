@@ -20,7 +20,7 @@ use polyfly_planner::plan::{PlanError, PlanOptions};
 use polyfly_planner::scene::{load_scene, VelocityInit};
 
 use super::{
-    model_of, BenchArgs, ModelArg, VelocityInitArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK,
+    model_of, velocity_init_of, BenchArgs, ModelArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK,
     EXIT_OTHER, EXIT_USAGE,
 };
 
@@ -213,15 +213,7 @@ fn options_of(args: &BenchArgs, model: ModelArg, variant: &Variant, trial: usize
         seed: (trial > 0).then_some(trial as u64),
         max_iter: args.max_iter,
         guess_weight: args.guess_weight,
-        velocity_init: if args.no_velocity_init {
-            Some(VelocityInit::Zero)
-        } else {
-            args.velocity_init.map(|v| match v {
-                VelocityInitArg::Code => VelocityInit::Code,
-                VelocityInitArg::Paper => VelocityInit::Paper,
-                VelocityInitArg::Zero => VelocityInit::Zero,
-            })
-        },
+        velocity_init: velocity_init_of(args.no_velocity_init, args.velocity_init),
         cold_duals: args.cold_duals,
         ..PlanOptions::default()
     };

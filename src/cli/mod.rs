@@ -63,6 +63,23 @@ fn model_of(m: ModelArg) -> polyfly_planner::nlp::RobotModel {
     }
 }
 
+/// The planner's velocity initialisation of `--no-velocity-init` / `--velocity-init`
+/// (`None`: the scene's own rule).
+fn velocity_init_of(
+    no_velocity_init: bool,
+    rule: Option<VelocityInitArg>,
+) -> Option<polyfly_planner::scene::VelocityInit> {
+    use polyfly_planner::scene::VelocityInit;
+    if no_velocity_init {
+        return Some(VelocityInit::Zero);
+    }
+    rule.map(|v| match v {
+        VelocityInitArg::Code => VelocityInit::Code,
+        VelocityInitArg::Paper => VelocityInit::Paper,
+        VelocityInitArg::Zero => VelocityInit::Zero,
+    })
+}
+
 /// Robot model of the NLP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum ModelArg {

@@ -4,10 +4,10 @@
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
 use polyfly_planner::output::{write_outputs, PlanSummary};
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
-use polyfly_planner::scene::{load_scene, VelocityInit};
+use polyfly_planner::scene::load_scene;
 
 use super::{
-    PlanArgs, VelocityInitArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE,
+    velocity_init_of, PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE,
 };
 
 /// Ipopt's `print_level` that shows the iteration table.
@@ -40,15 +40,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         time_weight: args.time_weight,
         knots: args.knots,
         guess_weight: args.guess_weight,
-        velocity_init: if args.no_velocity_init {
-            Some(VelocityInit::Zero)
-        } else {
-            args.velocity_init.map(|v| match v {
-                VelocityInitArg::Code => VelocityInit::Code,
-                VelocityInitArg::Paper => VelocityInit::Paper,
-                VelocityInitArg::Zero => VelocityInit::Zero,
-            })
-        },
+        velocity_init: velocity_init_of(args.no_velocity_init, args.velocity_init),
         cold_duals: args.cold_duals,
         print_level: if args.verbose && !args.json {
             VERBOSE_PRINT_LEVEL

@@ -397,16 +397,8 @@ impl Kkt {
                 self.accept_inertia();
                 return Ok(());
             }
-            let singular_now = inertia.zero > 0 && !singular_seen;
-            if singular_now {
-                self.on_singular(mu, settings);
-                singular_seen = true;
-            }
-            self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
-            if self.delta_w > settings.max_hessian_perturbation {
-                self.delta_w = 0.0;
-                return Err(StepFailure::PerturbationTooLarge);
-            }
+            let singular_now =
+                self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
             // The speculative trial is the next one only if δc did not change.
             if let (Some((second_dw, second)), false) = (second, singular_now) {
                 debug_assert_eq!(second_dw, self.delta_w);
@@ -416,17 +408,32 @@ impl Kkt {
                     self.accept_inertia();
                     return Ok(());
                 }
-                if inertia.zero > 0 && !singular_seen {
-                    self.on_singular(mu, settings);
-                    singular_seen = true;
-                }
-                self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
-                if self.delta_w > settings.max_hessian_perturbation {
-                    self.delta_w = 0.0;
-                    return Err(StepFailure::PerturbationTooLarge);
-                }
+                self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
             }
         }
+    }
+
+    /// After a trial with the wrong inertia: δc is raised at the first singular
+    /// matrix, and δw moves to the next value of the sequence (an error past
+    /// `max_hessian_perturbation`). Returns whether this trial raised δc.
+    fn after_failed_trial(
+        &mut self,
+        inertia: &crate::linalg::Inertia,
+        singular_seen: &mut bool,
+        mu: f64,
+        settings: &Settings,
+    ) -> Result<bool, StepFailure> {
+        let singular_now = inertia.zero > 0 && !*singular_seen;
+        if singular_now {
+            self.on_singular(mu, settings);
+            *singular_seen = true;
+        }
+        self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
+        if self.delta_w > settings.max_hessian_perturbation {
+            self.delta_w = 0.0;
+            return Err(StepFailure::PerturbationTooLarge);
+        }
+        Ok(singular_now)
     }
 
     /// Whether the inertia is `(n, m, 0)`.
