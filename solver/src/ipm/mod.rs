@@ -410,7 +410,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
         }
         let text = format!(
-            "\nThis is polyfly-solver {} (primal-dual interior point, filter line search), linear solver: sparse LDL^T (faer)\n\n\
+            "\nThis is polyfly-solver {} (primal-dual interior point, filter line search), linear solver: sparse LDL^T (faer AMD order, cached-pattern up-looking kernel)\n\n\
              Number of nonzeros in constraint Jacobian...........: {nnz_j:8}\n\
              Number of nonzeros in Lagrangian Hessian.............: {nnz_h:8}\n\
              Number of nonzeros in KKT matrix (lower triangle)....: {:8}\n\n\
