@@ -223,11 +223,13 @@ pub struct Settings {
     /// Successive filter rejections that trigger a reset (`filter_reset_trigger`). No
     /// effect yet (see `max_filter_resets`).
     pub filter_reset_trigger: usize,
-    /// Shortened steps that trigger the watchdog (`watchdog_shortened_iter_trigger`; 0 disables).
-    /// Accepted for Ipopt compatibility; the watchdog is not implemented yet, so it has no effect.
+    /// Consecutive accepted steps shorter than the fraction-to-the-boundary step after
+    /// which the watchdog starts (`watchdog_shortened_iter_trigger`; 0 disables): full steps
+    /// are then taken without the filter, and if none of the next
+    /// `watchdog_trial_iter_max` is acceptable to the point where it started, the solver
+    /// returns there and backtracks (not in the restoration phase).
     pub watchdog_shortened_iter_trigger: usize,
-    /// Trial iterations of the watchdog (`watchdog_trial_iter_max`). No effect yet (see
-    /// `watchdog_shortened_iter_trigger`).
+    /// Provisional full steps of the watchdog before it returns (`watchdog_trial_iter_max`).
     pub watchdog_trial_iter_max: usize,
 
     // ---- inertia correction ----

@@ -979,3 +979,28 @@ fn speculative_inertia_trials_do_not_change_the_iterates() {
         "no speculative trial on any problem ({speculated} vs {sequential} factorizations)"
     );
 }
+
+/// The watchdog (Ipopt's default trigger of 10 shortened steps never fires on these
+/// small problems) started after every single shortened step: its provisional steps and
+/// its returns to the stored point must still solve every problem to the graded
+/// tolerance.
+#[test]
+fn watchdog_started_after_every_shortened_step_still_solves_every_problem() {
+    let mut watchdog_steps = 0;
+    for case in all_cases() {
+        let (name, f_star) = (case.name, case.f_star);
+        let mut s = Settings::default();
+        s.print_level = 0;
+        s.keep_history = true;
+        s.watchdog_shortened_iter_trigger = 1;
+        let r = Solver::new(case.nlp, s).expect("valid problem").solve();
+        check(name, &r, f_star);
+        watchdog_steps += r
+            .history
+            .iter()
+            .flatten()
+            .filter(|rec| rec.step_tag == polyfly_solver::StepTag::Watchdog)
+            .count();
+    }
+    assert!(watchdog_steps > 0, "the watchdog never took a step");
+}

@@ -4,6 +4,7 @@
 //! otherwise, acceptance by the filter, second-order corrections, tiny steps and
 //! back-off on evaluation errors.
 
+use super::iterate::Iterate;
 use super::iterate::{
     add_barrier_gradient, barrier_value, bound_multiplier_step, dual_fraction_to_boundary,
     inf_norm, one_norm, primal_fraction_to_boundary, safeguard_bound_multipliers,
@@ -40,6 +41,30 @@ pub(crate) enum LineSearchOutcome {
     Accepted,
     /// No acceptable step: enter the restoration phase.
     NeedRestoration,
+}
+
+/// The watchdog (Chamberlain et al.; Ipopt's `watchdog_shortened_iter_trigger`): after
+/// a run of shortened steps, full steps are taken without the filter for up to
+/// `watchdog_trial_iter_max` iterations; if none of them is acceptable to the point
+/// stored here, the solver returns to it and backtracks along its direction.
+#[derive(Clone, Debug)]
+pub(crate) struct Watchdog {
+    cur: Iterate,
+    f: f64,
+    g: Vec<f64>,
+    c: Vec<f64>,
+    grad: Vec<f64>,
+    jac: Vec<f64>,
+    dw: Vec<f64>,
+    dy: Vec<f64>,
+    dzl: Vec<f64>,
+    dzu: Vec<f64>,
+    reference: Reference,
+    alpha_max: f64,
+    alpha_z: f64,
+    mu: f64,
+    /// Full steps taken (and not acceptable) since the start.
+    trials: usize,
 }
 
 /// Data of the current point that every trial is compared with.
@@ -165,9 +190,60 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
         }
 
-        let alpha_min = self.minimal_step(&r);
-        let mut alpha = alpha_max;
-        let mut trials: u32 = 0;
+        if self.is_restoration {
+            self.watchdog = None;
+        } else if self.watchdog.as_ref().is_some_and(|wd| wd.mu != self.mu) {
+            // the barrier problem changed: the stored reference no longer applies
+            self.watchdog = None;
+            self.shortened_count = 0;
+        }
+        if self.watchdog.is_none()
+            && !self.is_restoration
+            && self.settings.watchdog_shortened_iter_trigger > 0
+            && self.shortened_count >= self.settings.watchdog_shortened_iter_trigger
+        {
+            self.watchdog = Some(Box::new(Watchdog {
+                cur: self.cur.clone(),
+                f: self.f,
+                g: self.g.clone(),
+                c: self.c.clone(),
+                grad: self.grad.clone(),
+                jac: self.jac.clone(),
+                dw: self.dw.clone(),
+                dy: self.dy.clone(),
+                dzl: self.dzl.clone(),
+                dzu: self.dzu.clone(),
+                reference: r,
+                alpha_max,
+                alpha_z,
+                mu: self.mu,
+                trials: 0,
+            }));
+        }
+        if self.watchdog.is_some() {
+            return self.watchdog_step(&r, alpha_max, alpha_z);
+        }
+        self.backtrack(&r, alpha_max, alpha_z, false)
+    }
+
+    /// The backtracking loop from `α_max` (or from its first reduction if
+    /// `skip_first`, after the watchdog tried the full step already; no second-order
+    /// correction then).
+    fn backtrack(
+        &mut self,
+        r: &Reference,
+        alpha_max: f64,
+        alpha_z: f64,
+        skip_first: bool,
+    ) -> LineSearchOutcome {
+        let kd = self.settings.kappa_d;
+        let alpha_min = self.minimal_step(r);
+        let mut alpha = if skip_first {
+            alpha_max * self.settings.alpha_red_factor
+        } else {
+            alpha_max
+        };
+        let mut trials: u32 = u32::from(skip_first);
         loop {
             if alpha < alpha_min || alpha < 1e-300 {
                 return LineSearchOutcome::NeedRestoration;
@@ -181,24 +257,88 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
             let theta_t = one_norm(&self.c_t);
             let phi_t = barrier_value(&self.st, &self.trial.w, self.f_t, self.mu, kd);
-            if let Some(f_type) = self.trial_acceptable(alpha, theta_t, phi_t, &r) {
+            if let Some(f_type) = self.trial_acceptable(alpha, theta_t, phi_t, r) {
                 let tag = if f_type {
                     StepTag::FType
                 } else {
                     StepTag::HType
                 };
-                self.accept_trial(alpha, alpha_z, f_type, false, tag, trials, &r);
+                self.shortened_count = if alpha < alpha_max {
+                    self.shortened_count + 1
+                } else {
+                    0
+                };
+                self.accept_trial(alpha, alpha_z, f_type, false, tag, trials, r);
                 return LineSearchOutcome::Accepted;
             }
             if trials == 1
                 && theta_t >= r.theta
                 && self.settings.max_soc > 0
-                && self.second_order_correction(alpha, theta_t, &r, trials)
+                && self.second_order_correction(alpha, theta_t, r, trials)
             {
+                self.shortened_count = 0;
                 return LineSearchOutcome::Accepted;
             }
             alpha *= self.settings.alpha_red_factor;
         }
+    }
+
+    /// One iteration of the watchdog: the full step from the current point, judged
+    /// against the stored point. Acceptable: the watchdog ends there. Otherwise the
+    /// step is taken provisionally (no filter update), or, after
+    /// `watchdog_trial_iter_max` such steps, the solver returns to the stored point
+    /// and backtracks along the stored direction.
+    fn watchdog_step(&mut self, r: &Reference, alpha_max: f64, alpha_z: f64) -> LineSearchOutcome {
+        let kd = self.settings.kappa_d;
+        let Some(wd_ref) = self.watchdog.as_ref().map(|wd| wd.reference) else {
+            return self.backtrack(r, alpha_max, alpha_z, false);
+        };
+        self.set_trial(alpha_max, false);
+        let evaluated = self.evaluate_trial();
+        if evaluated {
+            let theta_t = one_norm(&self.c_t);
+            let phi_t = barrier_value(&self.st, &self.trial.w, self.f_t, self.mu, kd);
+            if let Some(f_type) = self.trial_acceptable(alpha_max, theta_t, phi_t, &wd_ref) {
+                self.watchdog = None;
+                self.shortened_count = 0;
+                let tag = if f_type {
+                    StepTag::FType
+                } else {
+                    StepTag::HType
+                };
+                self.accept_trial(alpha_max, alpha_z, f_type, false, tag, 1, &wd_ref);
+                return LineSearchOutcome::Accepted;
+            }
+        }
+        let trials = match self.watchdog.as_mut() {
+            Some(wd) => {
+                wd.trials += 1;
+                wd.trials
+            }
+            None => 0,
+        };
+        if !evaluated || trials > self.settings.watchdog_trial_iter_max {
+            if let Some(wd) = self.watchdog.take() {
+                let wd = *wd;
+                self.cur = wd.cur;
+                self.f = wd.f;
+                self.g = wd.g;
+                self.c = wd.c;
+                self.grad = wd.grad;
+                self.jac = wd.jac;
+                self.dw = wd.dw;
+                self.dy = wd.dy;
+                self.dzl = wd.dzl;
+                self.dzu = wd.dzu;
+                self.nlp.invalidate();
+                self.shortened_count = 0;
+                return self.backtrack(&wd.reference, wd.alpha_max, wd.alpha_z, true);
+            }
+            return self.backtrack(r, alpha_max, alpha_z, false);
+        }
+        // provisional full step: the filter is left as it is (f_type = true)
+        self.accept_trial(alpha_max, alpha_z, true, false, StepTag::Watchdog, 1, r);
+        LineSearchOutcome::Accepted
     }
 
     /// `trial.w = w + α dw` (or along the SOC direction).

@@ -117,6 +117,11 @@ pub struct Solver<'a, P: NlpProblem> {
     tiny_step: bool,
     /// Consecutive tiny steps.
     tiny_count: usize,
+    /// Consecutive accepted steps shorter than the fraction-to-the-boundary step
+    /// (the watchdog's trigger).
+    shortened_count: usize,
+    /// The point the watchdog returns to, while it runs.
+    watchdog: Option<Box<linesearch::Watchdog>>,
     last_record: IterationRecord,
     mu_state: barrier::MuState,
     // ---- best iterate ----
@@ -211,6 +216,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             acceptable_count: 0,
             tiny_step: false,
             tiny_count: 0,
+            shortened_count: 0,
+            watchdog: None,
             last_record: empty_record(),
             mu_state: barrier::MuState::default(),
             best: Iterate::default(),
