@@ -252,14 +252,6 @@ pub struct Settings {
     /// is noticed). Saves up to one factorization per iteration when the Hessian stays
     /// indefinite; in the spirit of Ipopt's `degen_iters_max` = 3. 0 disables.
     pub perturbed_iters_skip_unperturbed: usize,
-    /// Factor each trial of the inertia correction together with the next one of
-    /// the sequence, on a second thread with a second linear solver of the same
-    /// analysis. The iterates are the same as without it; only the wall time changes.
-    /// Used only when rayon has more than one thread (not in Ipopt). Off by default:
-    /// on this project's 2-vCPU test machine two concurrent factorizations of the
-    /// maze_3 KKT took 4.08 ms against 2.73 ms for one (memory-bound), so the solve
-    /// was not faster.
-    pub speculative_inertia_trials: bool,
     /// δ̄c (`jacobian_regularization_value`). The factorization always keeps at
     /// least this on the constraint diagonal (faer does not pivot across the tree).
     pub jacobian_regularization_value: f64,
@@ -393,7 +385,6 @@ impl Default for Settings {
             perturb_inc_fact: 8.0,
             perturb_dec_fact: 1.0 / 3.0,
             perturbed_iters_skip_unperturbed: 3,
-            speculative_inertia_trials: false,
             jacobian_regularization_value: 1e-8,
             jacobian_regularization_exponent: 0.25,
             min_refinement_steps: 1,
@@ -583,8 +574,7 @@ impl Settings {
             accept_every_trial_step,
             start_with_resto,
             presolve_single_variable_rows,
-            keep_history,
-            speculative_inertia_trials
+            keep_history
         );
         let v = value.trim().to_ascii_lowercase();
         match name {

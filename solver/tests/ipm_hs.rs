@@ -946,40 +946,6 @@ fn iteration_parity() {
     );
 }
 
-/// The speculative inertia trials (two factorizations at once on two rayon threads)
-/// must not change anything but the wall time: same iterations, same iterate bit for
-/// bit, on every problem, with and without them.
-#[test]
-fn speculative_inertia_trials_do_not_change_the_iterates() {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .expect("a 2-thread pool");
-    let run = |speculate: bool, case: Case| {
-        let mut s = Settings::default();
-        s.print_level = 0;
-        s.speculative_inertia_trials = speculate;
-        pool.install(|| Solver::new(case.nlp, s).expect("valid problem").solve())
-    };
-    let (mut speculated, mut sequential) = (0, 0);
-    for (a, b) in all_cases().into_iter().zip(all_cases()) {
-        let name = a.name;
-        let with = run(true, a);
-        let without = run(false, b);
-        speculated += with.stats.n_factorizations;
-        sequential += without.stats.n_factorizations;
-        assert_eq!(with.status, without.status, "{name}: status");
-        assert_eq!(with.iterations, without.iterations, "{name}: iterations");
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(&with.x), bits(&without.x), "{name}: x differs");
-    }
-    // the speculative path ran somewhere (it factors one extra matrix per pair)
-    assert!(
-        speculated > sequential,
-        "no speculative trial on any problem ({speculated} vs {sequential} factorizations)"
-    );
-}
-
 /// The watchdog (Ipopt's default trigger of 10 shortened steps never fires on these
 /// small problems) started after every single shortened step: its provisional steps and
 /// its returns to the stored point must still solve every problem to the graded

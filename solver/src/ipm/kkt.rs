@@ -25,12 +25,6 @@ use crate::linalg::{
 use crate::settings::Settings;
 use std::time::{Duration, Instant};
 
-/// The second linear solver of the speculative inertia trials and its matrix values.
-struct Spare {
-    solver: Box<dyn KktSolver>,
-    values: Vec<f64>,
-}
-
 /// Why no search direction could be computed.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum StepFailure {
@@ -62,9 +56,6 @@ pub(crate) struct Kkt {
     /// Scratch of the norm computation.
     norm_scratch: Vec<f64>,
     pub(super) solver: Box<dyn KktSolver>,
-    /// A second solver with the same analysis and its own values, for the
-    /// speculative inertia trials (see [`Kkt::factor_with_inertia_correction`]).
-    spare: Option<Spare>,
     pub(super) b: Vec<f64>,
     sol: Vec<f64>,
     scratch: RefineScratch,
@@ -92,7 +83,6 @@ impl Kkt {
     pub(crate) fn new(
         st: &Structure,
         mut solver: Box<dyn KktSolver>,
-        spare_solver: Option<Box<dyn KktSolver>>,
         settings: &Settings,
     ) -> Result<Kkt, LinSolveError> {
         let (n, m) = (st.n, st.m);
@@ -111,16 +101,6 @@ impl Kkt {
         cols.extend(n..n + m);
         let pattern = SymmetricLower::new(n + m, &rows, &cols)?;
         solver.analyze(n + m, &rows, &cols)?;
-        let spare = match spare_solver {
-            Some(mut spare) => {
-                spare.analyze(n + m, &rows, &cols)?;
-                Some(Spare {
-                    solver: spare,
-                    values: vec![0.0; total],
-                })
-            }
-            None => None,
-        };
         Ok(Kkt {
             n,
             m,
@@ -150,7 +130,6 @@ impl Kkt {
             target_norm: None,
             norm_scratch: Vec::new(),
             solver,
-            spare,
             b: vec![0.0; n + m],
             sol: vec![0.0; n + m],
             scratch: RefineScratch::default(),
@@ -256,71 +235,6 @@ impl Kkt {
         self.target_norm = None;
     }
 
-    /// Factors the matrices of two inertia trials at once, `δw = dw_first` into the
-    /// main solver and `δw = dw_second` into the spare, on two threads. The
-    /// refinement target is set for the first; [`Kkt::promote_spare`] makes the second
-    /// current. Both factorizations are exactly the ones the sequential loop would
-    /// compute, so the iterates do not depend on whether the trials ran in parallel.
-    fn factor_pair(
-        &mut self,
-        st: &Structure,
-        hess: &[f64],
-        jac: &[f64],
-        dw_first: f64,
-        dw_second: f64,
-    ) -> (
-        Result<crate::linalg::Inertia, LinSolveError>,
-        Result<crate::linalg::Inertia, LinSolveError>,
-    ) {
-        let Some(spare) = self.spare.as_mut() else {
-            unreachable!("factor_pair is only called with a spare solver");
-        };
-        let masks = (self.hess_mask.as_slice(), self.jac_mask.as_slice());
-        let (sigma, dc) = (self.sigma.as_slice(), self.delta_c);
-        let (main_values, main_solver) = (&mut self.values, &mut self.solver);
-        let t = Instant::now();
-        // The first trial runs on this thread (its data are in this core's cache), the
-        // second on a scoped thread.
-        let (first, second) = std::thread::scope(|scope| {
-            let spare_job = scope.spawn(|| {
-                Self::fill_into(
-                    &mut spare.values,
-                    st,
-                    masks,
-                    sigma,
-                    Some(hess),
-                    jac,
-                    dw_second,
-                    dc,
-                );
-                spare.solver.factor(&spare.values)
-            });
-            Self::fill_into(main_values, st, masks, sigma, Some(hess), jac, dw_first, dc);
-            let first = main_solver.factor(main_values);
-            let second = spare_job.join().unwrap_or_else(|_| {
-                Err(LinSolveError::Backend(
-                    "the speculative factorization panicked".into(),
-                ))
-            });
-            (first, second)
-        });
-        self.time += t.elapsed();
-        self.n_factorizations += 2;
-        self.delta_w = dw_first;
-        self.set_target(st);
-        (first, second)
-    }
-
-    /// Makes the spare's factorization (of `δw = dw`) the current one.
-    fn promote_spare(&mut self, st: &Structure, dw: f64) {
-        if let Some(spare) = self.spare.as_mut() {
-            std::mem::swap(&mut self.solver, &mut spare.solver);
-            std::mem::swap(&mut self.values, &mut spare.values);
-            self.delta_w = dw;
-            self.set_target(st);
-        }
-    }
-
     /// Factors the matrix for the least-squares multiplier estimate
     /// `[[I, Jᵀ], [J, −δc]]` (Σ = 1 on the slacks, no inertia correction).
     pub(crate) fn factor_least_squares(
@@ -375,56 +289,32 @@ impl Kkt {
             && self.perturbed_streak >= skip_after
             && self.perturbed_streak % PROBE_PERIOD != 0
         {
-            self.delta_w = (settings.perturb_dec_fact * self.delta_w_last)
-                .max(settings.min_hessian_perturbation);
+            // the value the loop would try after a failed δw = 0
+            self.delta_w = next_delta_w(0.0, self.delta_w_last, settings);
         }
         loop {
-            // Speculation: the next trial of the sequence is factored at the same time
-            // on the spare solver (on the second core, so it costs no wall time when
-            // the current trial succeeds, and saves a factorization when it fails).
-            let speculate = self.spare.is_some()
-                && next_delta_w(self.delta_w, self.delta_w_last, settings)
-                    <= settings.max_hessian_perturbation;
-            let (first, second) = if speculate {
-                let second_dw = next_delta_w(self.delta_w, self.delta_w_last, settings);
-                let (a, b) = self.factor_pair(st, hess, jac, self.delta_w, second_dw);
-                (a, Some((second_dw, b)))
-            } else {
-                (self.factor_once(st, Some(hess), jac), None)
-            };
-            let inertia = first.map_err(StepFailure::Linear)?;
+            let inertia = self
+                .factor_once(st, Some(hess), jac)
+                .map_err(StepFailure::Linear)?;
             if self.is_correct(&inertia) {
                 self.accept_inertia();
                 return Ok(());
             }
-            let singular_now =
-                self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
-            // The speculative trial is the next one only if δc did not change.
-            if let (Some((second_dw, second)), false) = (second, singular_now) {
-                debug_assert_eq!(second_dw, self.delta_w);
-                let inertia = second.map_err(StepFailure::Linear)?;
-                if self.is_correct(&inertia) {
-                    self.promote_spare(st, second_dw);
-                    self.accept_inertia();
-                    return Ok(());
-                }
-                self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
-            }
+            self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
         }
     }
 
     /// After a trial with the wrong inertia: δc is raised at the first singular
     /// matrix, and δw moves to the next value of the sequence (an error past
-    /// `max_hessian_perturbation`). Returns whether this trial raised δc.
+    /// `max_hessian_perturbation`).
     fn after_failed_trial(
         &mut self,
         inertia: &crate::linalg::Inertia,
         singular_seen: &mut bool,
         mu: f64,
         settings: &Settings,
-    ) -> Result<bool, StepFailure> {
-        let singular_now = inertia.zero > 0 && !*singular_seen;
-        if singular_now {
+    ) -> Result<(), StepFailure> {
+        if inertia.zero > 0 && !*singular_seen {
             self.on_singular(mu, settings);
             *singular_seen = true;
         }
@@ -433,7 +323,7 @@ impl Kkt {
             self.delta_w = 0.0;
             return Err(StepFailure::PerturbationTooLarge);
         }
-        Ok(singular_now)
+        Ok(())
     }
 
     /// Whether the inertia is `(n, m, 0)`.

@@ -167,9 +167,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             presolve::Presolve::default()
         };
-        let spare =
-            (settings.speculative_inertia_trials && rayon::current_num_threads() > 1).then(factory);
-        let kkt = Kkt::new(&st, factory(), spare, &settings)
+        let kkt = Kkt::new(&st, factory(), &settings)
             .map_err(|e| SetupError::LinearSolver(e.to_string()))?;
         let nlp = Evaluator::new(problem, st.n, st.m);
         let (nw, m, n) = (st.nw, st.m, st.n);

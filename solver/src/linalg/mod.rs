@@ -14,9 +14,7 @@ pub mod testing;
 pub use dense::{DenseLdl, DENSE_ZERO_EIGENVALUE_TOLERANCE};
 pub use faer_ldl::{FactorKind, FaerLdl, FaerLdlOptions, Threads};
 pub use pattern::SymmetricLower;
-pub use refine::{
-    refine, refine_operator, refine_with_norm, RefineOutcome, RefineScratch, RefineSettings,
-};
+pub use refine::{refine, refine_operator, RefineOutcome, RefineScratch, RefineSettings};
 
 /// Inertia of a symmetric matrix: the numbers of positive, negative and zero
 /// eigenvalues (read from the pivots D of an LDLᵀ factorization).

@@ -107,20 +107,9 @@ impl SymmetricLower {
         Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
     }
 
-    /// An upper bound of `‖K‖∞` in one pass over the entries: the largest row sum of
-    /// `|v|` with duplicated entries *not* summed first (equal to `‖K‖∞` when no
-    /// duplicates partly cancel). `sums` is scratch (resized as needed).
-    pub fn inf_norm_bound(
-        &self,
-        values: &[f64],
-        sums: &mut Vec<f64>,
-    ) -> Result<f64, LinSolveError> {
-        self.abs_row_sums_bound(values, sums)?;
-        Ok(sums.iter().fold(0.0f64, |m, v| m.max(*v)))
-    }
-
-    /// The row sums behind [`inf_norm_bound`](Self::inf_norm_bound), into `sums`
-    /// (length `dim`).
+    /// Absolute row sums `Σ_j |v|` of the full symmetric matrix in one pass, with
+    /// duplicated entries *not* summed first, into `sums` (resized to `dim`). Their
+    /// maximum bounds `‖K‖∞` (it equals it when no duplicates partly cancel).
     pub fn abs_row_sums_bound(
         &self,
         values: &[f64],

@@ -80,30 +80,6 @@ pub fn refine<S: KktSolver + ?Sized>(
         row_sums, merged, ..
     } = scratch;
     let k_norm = matrix.inf_norm(values, merged, row_sums)?;
-    refine_with_norm(solver, matrix, values, k_norm, b, x, settings, scratch)
-}
-
-/// [`refine`] with `‖K‖∞` given (from [`SymmetricLower::inf_norm`]), so that a caller
-/// solving several right-hand sides with the same matrix computes it once.
-#[allow(clippy::too_many_arguments)]
-pub fn refine_with_norm<S: KktSolver + ?Sized>(
-    solver: &mut S,
-    matrix: &SymmetricLower,
-    values: &[f64],
-    k_norm: f64,
-    b: &[f64],
-    x: &mut [f64],
-    settings: &RefineSettings,
-    scratch: &mut RefineScratch,
-) -> Result<RefineOutcome, LinSolveError> {
-    let n = matrix.dim();
-    if values.len() != matrix.nnz() {
-        return Err(LinSolveError::Usage(format!(
-            "refine: {} values for a {n}×{n} matrix with {} entries",
-            values.len(),
-            matrix.nnz()
-        )));
-    }
     let residual = |x: &[f64], r: &mut [f64]| matrix.residual(values, x, b, r);
     refine_operator(solver, residual, k_norm, b, x, settings, scratch)
 }
