@@ -578,6 +578,20 @@ mod tests {
         crate::scene::load_scene(path).unwrap()
     }
 
+    /// Panics if the cell `p` lies inside the xy footprint of `o` (some z puts it
+    /// inside the polytope).
+    fn assert_outside_footprint(name: &str, p: &Vec3, o: &crate::scene::Obstacle) {
+        let inside = (0..=40).any(|k| {
+            let z = -5.0 + 0.25 * k as f64;
+            o.max_violation([p[0], p[1], z]) < 0.0
+        });
+        assert!(
+            !inside,
+            "{name}: {p:?} inside the footprint of `{}`",
+            o.name
+        );
+    }
+
     /// Every A* scene, the gap scenes included, whose 0.05 m clearance leaves holes in
     /// the authors' band of outline samples: no path cell lies inside a footprint.
     #[test]
@@ -588,15 +602,7 @@ mod tests {
             let s = scene(name);
             for p in astar_path(&s).unwrap() {
                 for o in &s.obstacles {
-                    let inside = (0..=40).any(|k| {
-                        let z = -5.0 + 0.25 * k as f64;
-                        o.max_violation([p[0], p[1], z]) < 0.0
-                    });
-                    assert!(
-                        !inside,
-                        "{name}: {p:?} inside the footprint of `{}`",
-                        o.name
-                    );
+                    assert_outside_footprint(name, &p, o);
                 }
             }
         }
@@ -632,16 +638,7 @@ mod tests {
                             o.name
                         );
                     }
-                    // Inside the footprint in xy: some z makes it inside the polytope.
-                    let inside = (0..=40).any(|k| {
-                        let z = -5.0 + 0.25 * k as f64;
-                        o.max_violation([p[0], p[1], z]) < 0.0
-                    });
-                    assert!(
-                        !inside,
-                        "{name}: {p:?} inside the footprint of `{}`",
-                        o.name
-                    );
+                    assert_outside_footprint(name, p, o);
                 }
             }
             // Consecutive cells are 8-neighbours.

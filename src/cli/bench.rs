@@ -20,8 +20,7 @@ use polyfly_planner::plan::{PlanError, PlanOptions};
 use polyfly_planner::scene::{load_scene, VelocityInit};
 
 use super::{
-    model_of, velocity_init_of, BenchArgs, ModelArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK,
-    EXIT_OTHER, EXIT_USAGE,
+    model_of, BenchArgs, ModelArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE,
 };
 
 /// The keys `--ablation KEY=V1,V2,...` accepts.
@@ -105,7 +104,7 @@ pub(super) fn parse_ablation(text: &str) -> Result<Ablation, String> {
 /// A message for a value out of range (exit code 4), naming the flag.
 fn invalid_value(args: &BenchArgs, ablations: &[Ablation]) -> Option<String> {
     let bad_weight = |w: f64| !(w.is_finite() && w >= 0.0);
-    if let Some(w) = args.guess_weight.filter(|w| bad_weight(*w)) {
+    if let Some(w) = args.guess.guess_weight.filter(|w| bad_weight(*w)) {
         return Some(format!("--guess-weight {w}: must be a finite number >= 0"));
     }
     if args.max_iter == 0 {
@@ -149,10 +148,14 @@ fn ablations_of(args: &BenchArgs) -> Result<Vec<Ablation>, String> {
             return Err(format!("--ablation {} is given twice", a.key));
         }
         let flag = match a.key {
-            "guess-weight" => args.guess_weight.is_some().then_some("--guess-weight"),
-            "velocity-init" if args.velocity_init.is_some() => Some("--velocity-init"),
-            "velocity-init" => args.no_velocity_init.then_some("--no-velocity-init"),
-            "duals" => args.cold_duals.then_some("--cold-duals"),
+            "guess-weight" => args
+                .guess
+                .guess_weight
+                .is_some()
+                .then_some("--guess-weight"),
+            "velocity-init" if args.guess.velocity_init.is_some() => Some("--velocity-init"),
+            "velocity-init" => args.guess.no_velocity_init.then_some("--no-velocity-init"),
+            "duals" => args.guess.cold_duals.then_some("--cold-duals"),
             _ => None,
         };
         if let Some(flag) = flag {
@@ -212,9 +215,9 @@ fn options_of(args: &BenchArgs, model: ModelArg, variant: &Variant, trial: usize
         model: model_of(model),
         seed: (trial > 0).then_some(trial as u64),
         max_iter: args.max_iter,
-        guess_weight: args.guess_weight,
-        velocity_init: velocity_init_of(args.no_velocity_init, args.velocity_init),
-        cold_duals: args.cold_duals,
+        guess_weight: args.guess.guess_weight,
+        velocity_init: args.guess.velocity_init(),
+        cold_duals: args.guess.cold_duals,
         ..PlanOptions::default()
     };
     for s in &variant.settings {

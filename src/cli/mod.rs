@@ -63,23 +63,6 @@ fn model_of(m: ModelArg) -> polyfly_planner::nlp::RobotModel {
     }
 }
 
-/// The planner's velocity initialisation of `--no-velocity-init` / `--velocity-init`
-/// (`None`: the scene's own rule).
-fn velocity_init_of(
-    no_velocity_init: bool,
-    rule: Option<VelocityInitArg>,
-) -> Option<polyfly_planner::scene::VelocityInit> {
-    use polyfly_planner::scene::VelocityInit;
-    if no_velocity_init {
-        return Some(VelocityInit::Zero);
-    }
-    rule.map(|v| match v {
-        VelocityInitArg::Code => VelocityInit::Code,
-        VelocityInitArg::Paper => VelocityInit::Paper,
-        VelocityInitArg::Zero => VelocityInit::Zero,
-    })
-}
-
 /// Robot model of the NLP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum ModelArg {
@@ -148,9 +131,6 @@ struct PlanArgs {
     /// Override planner.knots (N).
     #[arg(long, value_name = "N")]
     knots: Option<usize>,
-    /// Override planner.guess_weight (α_g).
-    #[arg(long, value_name = "X")]
-    guess_weight: Option<f64>,
     /// Perturb the initial guess reproducibly with this seed.
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
@@ -160,6 +140,18 @@ struct PlanArgs {
     /// NLP solver.
     #[arg(long, value_enum, default_value_t = SolverArg::Polyfly)]
     solver: SolverArg,
+    #[command(flatten)]
+    guess: GuessArgs,
+}
+
+/// The initial-guess and warm-start flags that `plan` and `bench` share (the ablations
+/// of the paper's Tables II and III, and ours of the dual warm start); `bench` applies
+/// them to every run.
+#[derive(Debug, clap::Args)]
+struct GuessArgs {
+    /// Override planner.guess_weight (α_g).
+    #[arg(long, value_name = "X")]
+    guess_weight: Option<f64>,
     /// Start every velocity of the guess at 0 (instead of finite differences).
     #[arg(long, conflicts_with = "velocity_init")]
     no_velocity_init: bool,
@@ -169,6 +161,22 @@ struct PlanArgs {
     /// Start the OBCA multipliers at 0, as the authors' code (no Clarabel warm start).
     #[arg(long)]
     cold_duals: bool,
+}
+
+impl GuessArgs {
+    /// The planner's velocity initialisation of `--no-velocity-init` / `--velocity-init`
+    /// (`None`: the scene's own rule).
+    fn velocity_init(&self) -> Option<polyfly_planner::scene::VelocityInit> {
+        use polyfly_planner::scene::VelocityInit;
+        if self.no_velocity_init {
+            return Some(VelocityInit::Zero);
+        }
+        self.velocity_init.map(|v| match v {
+            VelocityInitArg::Code => VelocityInit::Code,
+            VelocityInitArg::Paper => VelocityInit::Paper,
+            VelocityInitArg::Zero => VelocityInit::Zero,
+        })
+    }
 }
 
 #[derive(Debug, clap::Args)]
@@ -191,18 +199,8 @@ struct BenchArgs {
     /// Iteration limit of each run.
     #[arg(long, value_name = "K", default_value_t = 1000)]
     max_iter: usize,
-    /// Override planner.guess_weight (α_g) in every run.
-    #[arg(long, value_name = "X")]
-    guess_weight: Option<f64>,
-    /// Start every velocity of the guess at 0 in every run.
-    #[arg(long, conflicts_with = "velocity_init")]
-    no_velocity_init: bool,
-    /// Velocity initialisation of the guess in every run.
-    #[arg(long, value_enum, value_name = "RULE")]
-    velocity_init: Option<VelocityInitArg>,
-    /// Start the OBCA multipliers at 0 in every run (no Clarabel warm start).
-    #[arg(long)]
-    cold_duals: bool,
+    #[command(flatten)]
+    guess: GuessArgs,
     /// Vary one setting over the values given (repeatable: the cartesian product):
     /// guess-weight=X,..., time-weight=X,..., velocity-init=on|off|code|paper|zero,...,
     /// duals=warm|cold,... The last value is the reference of the summary.

@@ -6,9 +6,7 @@ use polyfly_planner::output::{write_outputs, PlanSummary};
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
 use polyfly_planner::scene::load_scene;
 
-use super::{
-    velocity_init_of, PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE,
-};
+use super::{PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE};
 
 /// Ipopt's `print_level` that shows the iteration table.
 const VERBOSE_PRINT_LEVEL: u8 = 5;
@@ -39,9 +37,9 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         max_iter: args.max_iter,
         time_weight: args.time_weight,
         knots: args.knots,
-        guess_weight: args.guess_weight,
-        velocity_init: velocity_init_of(args.no_velocity_init, args.velocity_init),
-        cold_duals: args.cold_duals,
+        guess_weight: args.guess.guess_weight,
+        velocity_init: args.guess.velocity_init(),
+        cold_duals: args.guess.cold_duals,
         print_level: if args.verbose && !args.json {
             VERBOSE_PRINT_LEVEL
         } else {
@@ -113,7 +111,7 @@ fn invalid_flag(args: &PlanArgs) -> Option<String> {
             .map(|w| format!("--{name} {w}: must be a finite number >= 0"))
     };
     weight("time-weight", args.time_weight)
-        .or_else(|| weight("guess-weight", args.guess_weight))
+        .or_else(|| weight("guess-weight", args.guess.guess_weight))
         .or_else(|| {
             args.knots
                 .filter(|n| *n < 2)
