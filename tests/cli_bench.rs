@@ -1,15 +1,8 @@
 //! `polyfly bench`: one `plan --json` object per run with --json, the Table I layout
 //! otherwise, and the trials seeded 0 (unperturbed), 1, 2, ...
 
-use std::process::{Command, Output};
-
-fn polyfly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyfly"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the polyfly binary runs")
-}
+mod common;
+use common::polyfly;
 
 #[test]
 fn json_prints_one_object_per_run() {

@@ -2,15 +2,10 @@
 //! Tables I–III with one command each. The layout tests stop the solver after a few
 //! iterations; the tests of the numbers solve maze_7 (the smallest scene) for real.
 
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn polyfly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyfly"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the polyfly binary runs")
-}
+mod common;
+use common::polyfly;
 
 fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()

@@ -6,7 +6,7 @@
 #![cfg(feature = "ipopt")]
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use serde_json::Value;
 
@@ -20,13 +20,8 @@ const STATUSES: [&str; 6] = [
     "numerical_error",
 ];
 
-fn polyfly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyfly"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the polyfly binary runs")
-}
+mod common;
+use common::polyfly;
 
 fn one_json_line(out: &Output) -> Value {
     let text = String::from_utf8_lossy(&out.stdout);

@@ -1,15 +1,8 @@
 //! `polyfly` usage errors exit with code 2; help exits with 0; `--solver ipopt`
 //! without the `ipopt` feature says so.
 
-use std::process::{Command, Output};
-
-fn polyfly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_polyfly"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the polyfly binary runs")
-}
+mod common;
+use common::polyfly;
 
 fn assert_usage(args: &[&str], stderr_says: &str) {
     let out = polyfly(args);
