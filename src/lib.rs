@@ -4,6 +4,7 @@
 //! cable-suspended payload (the PolyFly method), on a pure-Rust interior-point NLP
 //! solver. This crate re-exports the workspace crates and holds the binaries.
 
+pub use polyfly_ad as ad;
 pub use polyfly_dynamics as dynamics;
 pub use polyfly_geometry as geometry;
 pub use polyfly_planner as planner;

@@ -1,7 +1,7 @@
 //! The payload triple integrator `ṗ = v, v̇ = a, ȧ = u` with a zero-order-hold
 //! jerk, and continuous-time sampling of a piecewise-constant-jerk trajectory.
 
-use polyfly_solver::ad::Scalar;
+use polyfly_ad::Scalar;
 
 use crate::error::DynamicsError;
 

@@ -5,7 +5,7 @@
 //! - [`RobotParams`]: masses, cable length and the three boxes, defaulting to
 //!   the paper's platform;
 //! - the payload triple integrator with the exact zero-order-hold jerk step
-//!   ([`zoh_step`], generic over [`polyfly_solver::ad::Scalar`]) and
+//!   ([`zoh_step`], generic over [`polyfly_ad::Scalar`]) and
 //!   continuous-time sampling of a piecewise-constant-jerk trajectory
 //!   ([`JerkTrajectory`]);
 //! - the quasi-static map of the planner ([`quasi_static()`], module [`mod@quasi_static`]): cable direction,

@@ -12,8 +12,8 @@
 //!
 //! The quadrotor is at `x_Q = x_L − L q`. Generic over [`Scalar`].
 
+use polyfly_ad::Scalar;
 use polyfly_geometry::vec3::{self, Mat3};
-use polyfly_solver::ad::Scalar;
 
 use crate::error::DynamicsError;
 use crate::params::RobotParams;

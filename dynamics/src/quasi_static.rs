@@ -18,9 +18,9 @@
 //! [`PoseJet`]s (value, first and second derivatives in `a`) for the fast OBCA
 //! block of `polyfly_geometry`.
 
+use polyfly_ad::{Dual2, Scalar};
 use polyfly_geometry::vec3::{self, Mat3};
 use polyfly_geometry::{body_box, Polytope, Pose, PoseJet};
-use polyfly_solver::ad::{Dual2, Scalar};
 
 use crate::error::DynamicsError;
 use crate::params::{RobotParams, CABLE_FRAME_EPS};

@@ -2,10 +2,10 @@
 //! quasi-static map, single box, full model) against central finite
 //! differences, first and second order.
 
+use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_dynamics::{
     body_poses, full_dynamics, quasi_static, single_box, FullInput, FullState, RobotParams,
 };
-use polyfly_solver::ad::{Dual, Dual2, Scalar};
 use proptest::prelude::*;
 
 /// Flattens everything the pose/quasi-static maps produce at (p, a).

@@ -1,12 +1,12 @@
 //! ZOH step, trajectory sampling, the quasi-static map at hover, and bad input.
 #![allow(clippy::needless_range_loop)]
 
+use polyfly_ad::{Dual, Dual2};
 use polyfly_dynamics::quasi_static::{attitude_from_thrust_axis, attitude_yaw0};
 use polyfly_dynamics::{
     body_pose_jets, body_poses_checked, quasi_static_checked, zoh_step, DynamicsError,
     JerkTrajectory, RobotParams,
 };
-use polyfly_solver::ad::{Dual, Dual2};
 use proptest::prelude::*;
 
 fn arb_state() -> impl Strategy<Value = [f64; 9]> {

@@ -3,12 +3,12 @@
 //! finite differences.
 #![allow(clippy::needless_range_loop)]
 
+use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_dynamics::{
     body_pose_jets, body_poses, body_shapes, single_box, single_box_jet, RobotParams,
 };
 use polyfly_geometry::obca::{obca_rows, ObcaPair, OBCA_ROWS};
 use polyfly_geometry::{body_box, OrientedBox, Polytope, PoseJet, RigidTransform};
-use polyfly_solver::ad::{Dual, Dual2, Scalar};
 use proptest::prelude::*;
 
 const NV: usize = 18; // p(3), a(3), λ_O(6), λ_B(6)

@@ -1,7 +1,7 @@
 //! Oriented boxes and their H-representations (fixed face order
 //! **+z, −z, +x, −x, +y, −y**, as in the PolyFly authors' code).
 
-use polyfly_solver::ad::Scalar;
+use polyfly_ad::Scalar;
 
 use crate::error::GeometryError;
 use crate::polytope::Polytope;

@@ -13,7 +13,7 @@
 //!   ([`polytope_distance`], [`polytope_signed_distance`]), and the
 //!   separating-axis test for two boxes ([`box_box_sat`]);
 //! - the OBCA dual collision rows ([`obca`]): generic over
-//!   [`polyfly_solver::ad::Scalar`], a fast closed-form value + Jacobian +
+//!   [`polyfly_ad::Scalar`], a fast closed-form value + Jacobian +
 //!   Hessian block ([`ObcaPair`] with a [`PoseJet`]), and the dual SOCP giving
 //!   the best multipliers for a fixed pose ([`obca_dual_multipliers`]).
 //!

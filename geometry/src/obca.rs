@@ -32,7 +32,7 @@
 //! The local variable order of a block is ([`ObcaLayout`]):
 //! `p (3), θ (3, only if the pose depends on θ), λ_O (m_O), λ_B (m_B)`.
 
-use polyfly_solver::ad::{Dual2, Scalar};
+use polyfly_ad::{Dual2, Scalar};
 
 use crate::boxes::{OrientedBox, BOX_FACE_AXES, BOX_FACE_NORMALS};
 use crate::convex::{is_solved, Cone, ConicProgram};

@@ -1,6 +1,6 @@
 //! Rigid transforms (rotation + translation) and the generic [`Pose`].
 
-use polyfly_solver::ad::Scalar;
+use polyfly_ad::Scalar;
 
 use crate::error::GeometryError;
 use crate::vec3::{self, Mat3};

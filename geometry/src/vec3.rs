@@ -6,7 +6,7 @@
 //! maps body-frame coordinates to world-frame coordinates, so its columns are
 //! the body axes expressed in the world frame.
 
-use polyfly_solver::ad::Scalar;
+use polyfly_ad::Scalar;
 
 /// A 3×3 matrix, row-major: `m[i][j]` is row `i`, column `j`.
 pub type Mat3<S> = [[S; 3]; 3];

@@ -1,13 +1,13 @@
 //! Bad input gives errors (not panics), and the Scalar-generic geometry blocks
 //! (posed box H-representation, rotations, OBCA rows) differentiate correctly.
 
+use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_geometry::obca::{obca_dual_multipliers, obca_rows};
 use polyfly_geometry::vec3;
 use polyfly_geometry::{
     body_box, box_h_rep_posed, GeometryError, ObcaPair, OrientedBox, Polytope, Pose, PoseJet,
     RigidTransform,
 };
-use polyfly_solver::ad::{Dual, Dual2, Scalar};
 use proptest::prelude::*;
 
 fn cube() -> (Vec<[f64; 3]>, Vec<f64>) {

@@ -8,7 +8,8 @@
 //!   9 outputs, 400 OBCA blocks with 12 inputs), sequential and parallel.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use polyfly_solver::ad::{BlockNlpBuilder, ConstraintBlock, Dual, Dual2, Scalar};
+use polyfly_solver::ad::{Dual, Dual2, Scalar};
+use polyfly_solver::block::{BlockNlpBuilder, ConstraintBlock};
 use polyfly_solver::NlpProblem;
 use std::hint::black_box;
 
@@ -271,7 +272,7 @@ fn bench_blocks(c: &mut Criterion) {
 /// 100 stages of (p, v, a, j, dt) = 13 variables, each linked to the next by a
 /// ZOH block (next state − step = 0, the "next state" part linear), and 4 OBCA
 /// blocks per stage with their own 6 multipliers: 500 blocks.
-fn synthetic_ocp(parallel_min_blocks: usize) -> polyfly_solver::ad::BlockNlp {
+fn synthetic_ocp(parallel_min_blocks: usize) -> polyfly_solver::block::BlockNlp {
     const STAGES: usize = 100;
     const PAIRS: usize = 4;
     let stage_vars = 13;

@@ -7,7 +7,8 @@
 //! the whole solve.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use polyfly_solver::ad::{BlockNlp, BlockNlpBuilder, ConstraintBlock, ObjectiveBlock, Scalar};
+use polyfly_solver::ad::Scalar;
+use polyfly_solver::block::{BlockNlp, BlockNlpBuilder, ConstraintBlock, ObjectiveBlock};
 use polyfly_solver::{Settings, Solver};
 
 const N: usize = 100;

@@ -10,10 +10,12 @@
 //! a filter line search with second-order corrections, inertia correction of the
 //! KKT matrix, and a feasibility restoration phase. The KKT systems are solved by a
 //! sparse LDLᵀ factorization on `faer`; derivatives can come from the forward-mode
-//! automatic differentiation of the [`ad`] module.
+//! automatic differentiation of the [`ad`] module (the `polyfly-ad` crate, re-exported),
+//! and [`block`] builds an NLP from small scalar-generic blocks.
 
-pub mod ad;
+pub use polyfly_ad as ad;
 pub mod ampl;
+pub mod block;
 pub mod linalg;
 pub mod problem;
 

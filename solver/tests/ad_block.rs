@@ -4,8 +4,9 @@
 //! shared rows, linear terms and objective blocks; determinism across thread
 //! counts; evaluation caching; names; error paths.
 
-use polyfly_solver::ad::{
-    BlockNlp, BlockNlpBuilder, BlockNlpError, ConstraintBlock, ObjectiveBlock, Scalar,
+use polyfly_solver::ad::Scalar;
+use polyfly_solver::block::{
+    BlockNlp, BlockNlpBuilder, BlockNlpError, ConstraintBlock, ObjectiveBlock,
 };
 use polyfly_solver::{InitialMultipliers, NlpProblem};
 use proptest::prelude::*;

@@ -4,7 +4,8 @@
 //! |f − f*| ≤ 1e-6·max(1, |f*|) and max violation ≤ 1e-6. `iteration_parity`
 //! prints our iteration counts next to Ipopt 3.14's and checks the 80 % target.
 
-use polyfly_solver::ad::{BlockNlp, BlockNlpBuilder, ConstraintBlock, ObjectiveBlock, Scalar};
+use polyfly_solver::ad::Scalar;
+use polyfly_solver::block::{BlockNlp, BlockNlpBuilder, ConstraintBlock, ObjectiveBlock};
 use polyfly_solver::{Settings, SolveResult, Solver};
 
 const I: f64 = f64::INFINITY;

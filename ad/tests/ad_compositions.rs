@@ -6,7 +6,7 @@
 mod ad_support;
 
 use ad_support::*;
-use polyfly_solver::ad::Scalar;
+use polyfly_ad::Scalar;
 use proptest::prelude::*;
 
 /// Rotation by angle `x[3]` about the axis `x[0..3] / |x[0..3]|` (Rodrigues),

@@ -6,7 +6,7 @@
 /// Derives `T op T`, `T op= T`, `T op f64`, `f64 op T` (for `+ - * /`), `Sum`,
 /// `From<f64>` and `Default` for a dual type `T<const N: usize>` that has the
 /// methods `add_ref`, `sub_ref`, `mul_ref`, `div_ref` (`self op= *rhs`), the four
-/// `*Assign<f64>` operators, `Neg`, [`Scalar::cst`](crate::ad::Scalar::cst), a
+/// `*Assign<f64>` operators, `Neg`, [`Scalar::cst`](crate::Scalar::cst), a
 /// field `re` and a method `chain(self, Taylor2) -> Self` (the scalar chain rule).
 macro_rules! derive_dual_ops {
     ($t:ident) => {
@@ -123,13 +123,13 @@ macro_rules! derive_dual_ops {
             type Output = $t<N>;
             #[inline]
             fn div(self, rhs: $t<N>) -> $t<N> {
-                rhs.chain($crate::ad::elementary::cdiv(self, rhs.re))
+                rhs.chain($crate::elementary::cdiv(self, rhs.re))
             }
         }
         impl<const N: usize> std::iter::Sum for $t<N> {
             #[inline]
             fn sum<I: Iterator<Item = Self>>(iter: I) -> Self {
-                let mut acc = <$t<N> as $crate::ad::Scalar>::cst(0.0);
+                let mut acc = <$t<N> as $crate::Scalar>::cst(0.0);
                 for x in iter {
                     acc += x;
                 }
@@ -139,14 +139,14 @@ macro_rules! derive_dual_ops {
         impl<const N: usize> From<f64> for $t<N> {
             #[inline]
             fn from(v: f64) -> Self {
-                <$t<N> as $crate::ad::Scalar>::cst(v)
+                <$t<N> as $crate::Scalar>::cst(v)
             }
         }
         impl<const N: usize> Default for $t<N> {
             /// The constant zero.
             #[inline]
             fn default() -> Self {
-                <$t<N> as $crate::ad::Scalar>::cst(0.0)
+                <$t<N> as $crate::Scalar>::cst(0.0)
             }
         }
     };

@@ -5,7 +5,7 @@
 
 use nalgebra::SVector;
 use num_dual::{DualNum, DualStruct};
-use polyfly_solver::ad::{Dual, Dual2, Scalar};
+use polyfly_ad::{Dual, Dual2, Scalar};
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A num-dual number behind our `Scalar` trait, so the same generic test

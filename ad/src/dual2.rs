@@ -23,7 +23,7 @@ use std::ops::{AddAssign, DivAssign, MulAssign, Neg, SubAssign};
 /// Order block inputs so that variables that enter together are adjacent.
 ///
 /// ```
-/// use polyfly_solver::ad::{Dual2, Scalar};
+/// use polyfly_ad::{Dual2, Scalar};
 /// let [x, y] = Dual2::<2>::variables([3.0, 2.0]);
 /// let f = x * x * y; // ∇f = (2xy, x²), ∇²f = [[2y, 2x], [2x, 0]]
 /// assert_eq!(f.value(), 18.0);
@@ -406,7 +406,7 @@ el::impl_scalar_by_chain!(Dual2);
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ad::Scalar;
+    use crate::Scalar;
 
     /// Seeds with the full input range (built by `new`), so no loop is shortened.
     fn full_range_variable<const N: usize>(value: f64, i: usize) -> Dual2<N> {

@@ -10,7 +10,7 @@
 mod ad_support;
 
 use ad_support::*;
-use polyfly_solver::ad::{Dual, Dual2, Scalar};
+use polyfly_ad::{Dual, Dual2, Scalar};
 use proptest::prelude::*;
 
 /// Runs every check on one test function at one point.

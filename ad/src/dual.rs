@@ -13,7 +13,7 @@ use std::ops::{AddAssign, DivAssign, MulAssign, Neg, SubAssign};
 /// gives a dense `outputs × N` Jacobian. Everything lives on the stack.
 ///
 /// ```
-/// use polyfly_solver::ad::{Dual, Scalar};
+/// use polyfly_ad::{Dual, Scalar};
 /// let [x, y] = Dual::<2>::variables([1.0, 2.0]);
 /// let f = x * y.sin() + 3.0;
 /// assert_eq!(f.value(), 1.0 * 2.0_f64.sin() + 3.0);

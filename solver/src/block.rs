@@ -23,7 +23,8 @@
 //! the contributions, so the results do not depend on the number of threads.
 //!
 //! ```
-//! use polyfly_solver::ad::{BlockNlpBuilder, ConstraintBlock, ObjectiveBlock, Scalar};
+//! use polyfly_solver::ad::Scalar;
+//! use polyfly_solver::block::{BlockNlpBuilder, ConstraintBlock, ObjectiveBlock};
 //! use polyfly_solver::NlpProblem;
 //!
 //! /// x0² + x1² (one output).
@@ -41,7 +42,7 @@
 //!     }
 //! }
 //!
-//! # fn main() -> Result<(), polyfly_solver::ad::BlockNlpError> {
+//! # fn main() -> Result<(), polyfly_solver::block::BlockNlpError> {
 //! let mut b = BlockNlpBuilder::new(2);
 //! let rows = b.add_rows(&[f64::NEG_INFINITY], &[1.0])?; // x0² + x1² − x1 ≤ 1
 //! b.add_constraint_block([0, 1], [rows.start], Circle)?;
@@ -58,7 +59,7 @@
 //! # }
 //! ```
 
-use super::{Dual, Dual2, Scalar};
+use crate::ad::{Dual, Dual2, Scalar};
 use crate::problem::{EvalError, InitialMultipliers, NlpDims, NlpProblem, SparsityPattern};
 use rayon::prelude::*;
 use std::ops::Range;

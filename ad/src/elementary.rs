@@ -222,7 +222,7 @@ pub(crate) fn hypot(a: f64, b: f64) -> Taylor2Binary {
 /// does the same for two arguments: `Dual` and `Dual2` share every method.
 macro_rules! impl_scalar_by_chain {
     ($ty:ident) => {
-        impl<const N: usize> $crate::ad::Scalar for $ty<N> {
+        impl<const N: usize> $crate::Scalar for $ty<N> {
             #[inline]
             fn cst(v: f64) -> Self {
                 Self::constant(v)

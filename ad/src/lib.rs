@@ -1,6 +1,9 @@
+//! # polyfly-ad
+//!
 //! Forward-mode automatic differentiation: the [`Scalar`] trait, dual numbers for
-//! first derivatives ([`Dual`]), a second-order type for Hessians ([`Dual2`]), and
-//! a helper that builds an NLP from small scalar-generic blocks ([`block`]).
+//! first derivatives ([`Dual`]) and a second-order type for Hessians ([`Dual2`]).
+//! The dynamics and geometry crates are written against [`Scalar`] and depend on
+//! this crate only; the solver re-exports it as `polyfly_solver::ad`.
 //!
 //! Physics and geometry are written once, generically over [`Scalar`]; `f64` runs
 //! the plain values, `Dual<N>` adds the gradient with respect to `N` seeded inputs
@@ -9,7 +12,7 @@
 //! result of the same code.
 //!
 //! ```
-//! use polyfly_solver::ad::{Dual, Dual2, Scalar};
+//! use polyfly_ad::{Dual, Dual2, Scalar};
 //!
 //! /// Horizontal range of a projectile, m: speed `v` (m/s), elevation `th` (rad).
 //! fn range<S: Scalar>(v: S, th: S) -> S {
@@ -30,16 +33,12 @@
 //! about `2N(N+1)` over the inputs the operands depend on (see [`Dual2`]). Keep the
 //! seeded inputs of a Hessian block to the variables that enter nonlinearly.
 
-pub mod block;
 mod dual;
 mod dual2;
 mod elementary;
 mod ops;
 mod scalar;
 
-pub use block::{
-    BlockId, BlockNlp, BlockNlpBuilder, BlockNlpError, ConstraintBlock, ObjectiveBlock,
-};
 pub use dual::Dual;
 pub use dual2::Dual2;
 pub use scalar::Scalar;
