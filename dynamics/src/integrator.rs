@@ -29,6 +29,82 @@ pub fn zoh_step<S: Scalar>(x: &PayloadState<S>, u: &[S; 3], h: S) -> PayloadStat
     out
 }
 
+/// The Jacobian of [`zoh_step`] at `(x, u, h)`, in closed form.
+///
+/// Per axis `d` the step is `Φ_p = p + v h + a h²/2 + u h³/6`,
+/// `Φ_v = v + a h + u h²/2`, `Φ_a = a + u h`; `∂Φ/∂x` has a unit diagonal and
+/// the coefficients below (equal on every axis), and `∂Φ/∂h` is the state
+/// derivative at the end of the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZohJacobian {
+    /// `∂Φ_p/∂v = ∂Φ_v/∂a = ∂Φ_a/∂u = h`.
+    pub h: f64,
+    /// `∂Φ_p/∂a = ∂Φ_v/∂u = h²/2`.
+    pub h2: f64,
+    /// `∂Φ_p/∂u = h³/6`.
+    pub h3: f64,
+    /// `∂Φ/∂h = [v⁺, a⁺, u]` per component of the state (order p, v, a).
+    pub d_h: PayloadState<f64>,
+}
+
+/// [`ZohJacobian`] of the step from `x` with jerk `u` over `h` seconds.
+#[inline]
+pub fn zoh_jacobian(x: &PayloadState<f64>, u: &[f64; 3], h: f64) -> ZohJacobian {
+    let end = zoh_step(x, u, h);
+    let mut d_h = [0.0; 9];
+    for k in 0..3 {
+        d_h[k] = end[3 + k];
+        d_h[3 + k] = end[6 + k];
+        d_h[6 + k] = u[k];
+    }
+    let h2 = h * h * 0.5;
+    ZohJacobian {
+        h,
+        h2,
+        h3: h2 * h * (1.0 / 3.0),
+        d_h,
+    }
+}
+
+/// The Hessian of `Σ_j y_j Φ_j(x, u, h)` (the step weighted by multipliers `y`,
+/// order p, v, a): every second derivative of the step involves `h`, so it has
+/// the entries `∂²/∂h∂v_d`, `∂²/∂h∂a_d`, `∂²/∂h∂u_d` and `∂²/∂h²`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZohWeightedHessian {
+    /// `∂²/∂h∂v_d = y_p`.
+    pub h_v: [f64; 3],
+    /// `∂²/∂h∂a_d = y_p h + y_v`.
+    pub h_a: [f64; 3],
+    /// `∂²/∂h∂u_d = y_p h²/2 + y_v h + y_a`.
+    pub h_u: [f64; 3],
+    /// `∂²/∂h² = Σ_d y_p (a_d + u_d h) + y_v u_d`.
+    pub h_h: f64,
+}
+
+/// [`ZohWeightedHessian`] at `(x, u, h)` with weights `y`.
+#[inline]
+pub fn zoh_weighted_hessian(
+    y: &PayloadState<f64>,
+    x: &PayloadState<f64>,
+    u: &[f64; 3],
+    h: f64,
+) -> ZohWeightedHessian {
+    let mut out = ZohWeightedHessian {
+        h_v: [0.0; 3],
+        h_a: [0.0; 3],
+        h_u: [0.0; 3],
+        h_h: 0.0,
+    };
+    for d in 0..3 {
+        let (yp, yv, ya) = (y[d], y[3 + d], y[6 + d]);
+        out.h_v[d] = yp;
+        out.h_a[d] = yp * h + yv;
+        out.h_u[d] = yp * h * h * 0.5 + yv * h + ya;
+        out.h_h += yp * (x[6 + d] + u[d] * h) + yv * u[d];
+    }
+    out
+}
+
 /// A payload trajectory with piecewise-constant jerk: knot states
 /// `x_0..x_N`, jerks `u_0..u_{N−1}` and step durations `h_0..h_{N−1}` (s).
 #[derive(Debug, Clone, PartialEq)]

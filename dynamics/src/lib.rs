@@ -9,13 +9,13 @@
 //!   continuous-time sampling of a piecewise-constant-jerk trajectory
 //!   ([`JerkTrajectory`]);
 //! - the quasi-static map of the planner ([`quasi_static()`], module [`mod@quasi_static`]): cable direction,
-//!   quadrotor position and yaw-0 attitude, the poses of the three boxes and
-//!   their derivative jets for the OBCA block, and the PolySingle enclosing box;
+//!   quadrotor position and yaw-0 attitude, the one body-part type
+//!   ([`BodyPart`]: the three boxes of [`true_parts`] and the PolySingle box of
+//!   [`single_box`]) and its generic pose;
 //! - Sreenath's full flatness map ([`flatness_map`]): cable direction and its
 //!   derivatives, quadrotor state, thrust, tilt, attitude, body rates, moments
 //!   and tension from the payload derivatives;
 //! - the full taut-cable model and a fixed-step RK4 integrator ([`model`]);
-//! - a clearance audit of a plan at and between the knots ([`clearance_report`]).
 //!
 //! Units: SI (m, s, kg, N). World frame: right-handed, z up, gravity `−g e₃`.
 //! The cable direction `q` is the unit vector from the quadrotor to the payload.
@@ -35,7 +35,6 @@
 // Index loops over 3-vectors and small matrices read like the maths.
 #![allow(clippy::needless_range_loop)]
 
-pub mod clearance;
 pub mod error;
 pub mod flatness;
 pub mod integrator;
@@ -44,13 +43,15 @@ pub mod params;
 pub mod quasi_static;
 mod taylor;
 
-pub use clearance::{clearance_report, ClearanceReport, PartClearance};
 pub use error::DynamicsError;
 pub use flatness::{flatness_map, plan_report, FlatOutput, FlatState};
-pub use integrator::{zoh_step, JerkTrajectory, PayloadState};
+pub use integrator::{
+    zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory, PayloadState, ZohJacobian,
+    ZohWeightedHessian,
+};
 pub use model::{cable_tension, full_dynamics, rk4_step, simulate, FullInput, FullState};
 pub use params::{RobotParams, GRAVITY};
 pub use quasi_static::{
-    body_pose_jets, body_poses, body_poses_checked, body_shapes, cable_direction, quasi_static,
-    quasi_static_checked, single_box, single_box_jet, BodyPart, BodyPoses, QuasiStatic,
+    cable_direction, orthonormalized, pose_map, quasi_static, quasi_static_checked, single_box,
+    true_parts, BodyPart, BodyRotation, PoseMap, QuasiStatic,
 };

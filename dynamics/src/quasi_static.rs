@@ -14,68 +14,18 @@
 //! - Quadrotor box: centre `p − (L + h_z) q`; `R_Q = [b₁, b₂, b₃]` with
 //!   `b₂d = e₂` (yaw 0), `b₁ = (b₂d × b₃)/‖b₂d × b₃‖`, `b₂ = b₃ × b₁`.
 //!
-//! Everything is generic over [`Scalar`]; [`body_pose_jets`] gives the
-//! [`PoseJet`]s (value, first and second derivatives in `a`) for the fast OBCA
-//! block of `polyfly_geometry`.
+//! Everything is generic over [`Scalar`]: with `Dual2` inputs the same code
+//! gives the pose jets of the planner's OBCA blocks.
 
-use polyfly_ad::{Dual2, Scalar};
+use polyfly_ad::Scalar;
 use polyfly_geometry::vec3::{self, Mat3};
-use polyfly_geometry::{body_box, Polytope, Pose, PoseJet};
+use polyfly_geometry::Pose;
 
 use crate::error::DynamicsError;
 use crate::params::{RobotParams, CABLE_FRAME_EPS};
 
 /// Below this `‖a + g e₃‖` (m/s²) the cable direction is treated as undefined.
 pub const FREE_FALL_TOLERANCE: f64 = 1e-6;
-
-/// The three body parts, in the order used throughout (payload, cable, quadrotor).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum BodyPart {
-    /// The payload box (axis-aligned, centred on the payload).
-    Payload,
-    /// The cable box (along the cable, between payload centre and quadrotor).
-    Cable,
-    /// The quadrotor box (turns with the attitude).
-    Quad,
-}
-
-impl BodyPart {
-    /// All parts in the canonical order.
-    pub const ALL: [BodyPart; 3] = [BodyPart::Payload, BodyPart::Cable, BodyPart::Quad];
-
-    /// The part's box half extents in its body frame, m.
-    pub fn half_extents(&self, params: &RobotParams) -> [f64; 3] {
-        match self {
-            BodyPart::Payload => params.payload_half_extents,
-            BodyPart::Cable => params.cable_half_extents(),
-            BodyPart::Quad => params.quad_half_extents,
-        }
-    }
-
-    /// Whether the pose depends on the acceleration (`false` for the payload).
-    pub fn depends_on_acceleration(&self) -> bool {
-        !matches!(self, BodyPart::Payload)
-    }
-
-    /// A short name (`"payload"`, `"cable"`, `"quad"`).
-    pub fn name(&self) -> &'static str {
-        match self {
-            BodyPart::Payload => "payload",
-            BodyPart::Cable => "cable",
-            BodyPart::Quad => "quad",
-        }
-    }
-}
-
-/// The body-frame box polytopes of the three parts (faces +z, −z, +x, −x, +y, −y).
-pub fn body_shapes(params: &RobotParams) -> Result<[Polytope; 3], DynamicsError> {
-    params.validate()?;
-    Ok([
-        body_box(BodyPart::Payload.half_extents(params))?,
-        body_box(BodyPart::Cable.half_extents(params))?,
-        body_box(BodyPart::Quad.half_extents(params))?,
-    ])
-}
 
 /// The cable direction `q = −(a + g e₃)/‖a + g e₃‖` (unit, quadrotor → payload).
 #[inline]
@@ -160,140 +110,159 @@ pub fn quasi_static_checked(
     Ok(quasi_static(params, p, a))
 }
 
-/// The poses of the three body boxes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BodyPoses<S> {
-    /// Payload box pose (`R = I`).
-    pub payload: Pose<S>,
-    /// Cable box pose.
-    pub cable: Pose<S>,
-    /// Quadrotor box pose.
-    pub quad: Pose<S>,
+/// The cable direction and the two rotations of the quasi-static map at one
+/// acceleration, generic over the scalar.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseMap<S> {
+    /// Unit vector from the quadrotor to the payload, `q = −(a + g e₃)/‖a + g e₃‖`.
+    pub q: [S; 3],
+    /// Cable frame `R_c(q)` (row-major; z axis along `q`).
+    pub cable: Mat3<S>,
+    /// Quadrotor attitude `R_Q`, yaw 0 (row-major; `b₃ = −q`).
+    pub quad: Mat3<S>,
 }
 
-impl<S: Scalar> BodyPoses<S> {
-    /// The pose of one part.
-    pub fn get(&self, part: BodyPart) -> &Pose<S> {
-        match part {
-            BodyPart::Payload => &self.payload,
-            BodyPart::Cable => &self.cable,
-            BodyPart::Quad => &self.quad,
+/// `(q, R_c, R_Q)` at payload acceleration `a` (m/s², world frame), gravity `g`
+/// along −z.
+#[inline]
+pub fn pose_map<S: Scalar>(a: &[S; 3], gravity: f64) -> PoseMap<S> {
+    let q = cable_direction(a, gravity);
+    let b3 = vec3::neg(&q);
+    PoseMap {
+        q,
+        cable: cable_rotation(&q),
+        quad: attitude_yaw0(&b3),
+    }
+}
+
+/// How the body frame of a robot part turns with the payload acceleration `a`
+/// (the quasi-static attitude, yaw 0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BodyRotation {
+    /// Axis-aligned (`R = I`): the payload box, and the quadrotor box of the
+    /// orientation-agnostic ablation.
+    Identity,
+    /// The cable frame `R_c(a)`: columns `[(e₁ − q_x q)/s, (q × e₁)/s, q]`,
+    /// `s = √(q_y² + q_z² + 10⁻⁵)`; its z axis is the cable direction `q`.
+    Cable,
+    /// The quadrotor attitude `R_Q(a) = [b₁, b₂, b₃]` with `b₃ = −q`, yaw 0.
+    Quad,
+}
+
+impl BodyRotation {
+    /// The rotation of this kind in a [`PoseMap`].
+    #[inline]
+    pub fn of<S: Scalar>(self, map: &PoseMap<S>) -> Mat3<S> {
+        match self {
+            BodyRotation::Identity => vec3::identity(),
+            BodyRotation::Cable => map.cable,
+            BodyRotation::Quad => map.quad,
         }
     }
 }
 
-/// The poses of the three boxes at payload position `p` and acceleration `a`
-/// (see the module docs), generic.
-pub fn body_poses<S: Scalar>(params: &RobotParams, p: &[S; 3], a: &[S; 3]) -> BodyPoses<S> {
-    let q = cable_direction(a, params.gravity);
-    let b3 = vec3::neg(&q);
-    BodyPoses {
-        payload: Pose {
-            rotation: vec3::identity(),
-            translation: *p,
-        },
-        cable: Pose {
-            rotation: cable_rotation(&q),
-            translation: vec3::add(p, &vec3::scale_f(&b3, 0.5 * params.cable_length)),
-        },
-        quad: Pose {
-            rotation: attitude_yaw0(&b3),
-            translation: vec3::add(p, &vec3::scale_f(&b3, params.quad_center_offset())),
-        },
+/// One robot part: a box in its body frame, centred on the cable line. The one
+/// body-part type of the project: the planner's collision rows, the clearance
+/// report and the outputs all pose parts through it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyPart {
+    /// Name for logs and reports (`"payload"`, `"cable"`, `"quad"`, `"single"`).
+    pub name: String,
+    /// Half sizes of the box along the body x, y, z axes, m.
+    pub half_extents: [f64; 3],
+    /// Signed distance of the box centre from the payload centre along the
+    /// cable direction `q` (quadrotor → payload), m: the centre is
+    /// `p + offset · q`, so the quadrotor box has `offset = −(L + h_z)`.
+    pub offset_along_cable: f64,
+    /// How the box turns with the acceleration.
+    pub rotation: BodyRotation,
+}
+
+impl BodyPart {
+    /// Whether the pose depends on the acceleration at all.
+    pub fn depends_on_acceleration(&self) -> bool {
+        self.offset_along_cable != 0.0 || self.rotation != BodyRotation::Identity
     }
-}
 
-/// The checked `f64` body poses (errors as [`quasi_static_checked`]).
-pub fn body_poses_checked(
-    params: &RobotParams,
-    p: &[f64; 3],
-    a: &[f64; 3],
-) -> Result<BodyPoses<f64>, DynamicsError> {
-    check_inputs(p, a, params)?;
-    Ok(body_poses(params, p, a))
-}
-
-/// The [`PoseJet`]s of the three parts (payload, cable, quadrotor) at `(p, a)`:
-/// value and first and second derivatives with respect to `a` (one
-/// [`Dual2<3>`] pass), with `∂t/∂p = I`. The payload's jet has no `a`
-/// dependence. Computed once per knot and shared by all obstacles.
-pub fn body_pose_jets(
-    params: &RobotParams,
-    p: &[f64; 3],
-    a: &[f64; 3],
-) -> Result<[PoseJet; 3], DynamicsError> {
-    check_inputs(p, a, params)?;
-    let ad = Dual2::<3>::variables(*a);
-    let zero = [Dual2::<3>::cst(0.0); 3];
-    let poses = body_poses(params, &zero, &ad);
-    Ok([
-        PoseJet::constant(&Pose {
-            rotation: vec3::identity(),
-            translation: *p,
-        }),
-        PoseJet::from_dual_pose(p, &poses.cable),
-        PoseJet::from_dual_pose(p, &poses.quad),
-    ])
-}
-
-/// The single box of the PolySingle baseline, in the quadrotor body frame
-/// (`R_Q`), after the authors' older `QuadrotorZeng` class (formulation §3.3):
-/// x, y half widths of the quadrotor box, and body z from
-/// `−(h_z + L + e)` to `+h_z` around the quadrotor centre, where `e` is how far
-/// the box reaches below the payload centre along the cable (the authors used
-/// `e = r_p/2`, half the payload half-extent, see [`authors_single_box_reach`]).
-///
-/// Returns the half extents and the (generic) pose of its centre.
-pub fn single_box<S: Scalar>(
-    params: &RobotParams,
-    reach_below_payload: f64,
-    p: &[S; 3],
-    a: &[S; 3],
-) -> ([f64; 3], Pose<S>) {
-    let hz = params.quad_half_extents[2];
-    let l = params.cable_length;
-    let e = reach_below_payload;
-    let q = cable_direction(a, params.gravity);
-    let b3 = vec3::neg(&q);
-    let half = [
-        params.quad_half_extents[0],
-        params.quad_half_extents[1],
-        0.5 * (2.0 * hz + l + e),
-    ];
-    let along = 0.5 * (l - e) + hz;
-    (
-        half,
+    /// The box pose `(centre p + offset·q, R)` from a [`PoseMap`] at payload position `p`.
+    #[inline]
+    pub fn pose_from_map<S: Scalar>(&self, p: &[S; 3], map: &PoseMap<S>) -> Pose<S> {
         Pose {
-            rotation: attitude_yaw0(&b3),
-            translation: vec3::add(p, &vec3::scale_f(&b3, along)),
-        },
-    )
-}
-
-/// The authors' reach of the single box below the payload centre, `r_p / 2`
-/// with `r_p` the payload half extent along z.
-pub fn authors_single_box_reach(params: &RobotParams) -> f64 {
-    0.5 * params.payload_half_extents[2]
-}
-
-/// The [`PoseJet`] of the single box (see [`single_box`]) and its half extents.
-pub fn single_box_jet(
-    params: &RobotParams,
-    reach_below_payload: f64,
-    p: &[f64; 3],
-    a: &[f64; 3],
-) -> Result<([f64; 3], PoseJet), DynamicsError> {
-    check_inputs(p, a, params)?;
-    if !(reach_below_payload.is_finite() && reach_below_payload > -params.cable_length) {
-        return Err(DynamicsError::InvalidParameter {
-            what: "single-box reach below the payload".into(),
-            value: reach_below_payload,
-        });
+            rotation: self.rotation.of(map),
+            translation: vec3::add(p, &vec3::scale_f(&map.q, self.offset_along_cable)),
+        }
     }
-    let ad = Dual2::<3>::variables(*a);
-    let zero = [Dual2::<3>::cst(0.0); 3];
-    let (half, pose) = single_box(params, reach_below_payload, &zero, &ad);
-    Ok((half, PoseJet::from_dual_pose(p, &pose)))
+
+    /// The box pose at payload position `p` and acceleration `a`, generic (the
+    /// NLP's map: the cable frame carries the authors' 10⁻⁵ regulariser).
+    #[inline]
+    pub fn pose<S: Scalar>(&self, p: &[S; 3], a: &[S; 3], gravity: f64) -> Pose<S> {
+        self.pose_from_map(p, &pose_map(a, gravity))
+    }
+
+    /// The pose with an exactly orthonormal rotation ([`orthonormalized`]), for
+    /// exact geometry (distances, audits).
+    pub fn pose_exact(&self, p: &[f64; 3], a: &[f64; 3], gravity: f64) -> Pose<f64> {
+        let mut pose = self.pose(p, a, gravity);
+        pose.rotation = orthonormalized(&pose.rotation);
+        pose
+    }
+}
+
+/// The true robot: payload (axis-aligned), cable (cable frame) and quadrotor
+/// (attitude `R_Q`) boxes, in this order.
+pub fn true_parts(params: &RobotParams) -> Vec<BodyPart> {
+    let l = params.cable_length;
+    vec![
+        BodyPart {
+            name: "payload".into(),
+            half_extents: params.payload_half_extents,
+            offset_along_cable: 0.0,
+            rotation: BodyRotation::Identity,
+        },
+        BodyPart {
+            name: "cable".into(),
+            half_extents: params.cable_half_extents(),
+            offset_along_cable: -l / 2.0,
+            rotation: BodyRotation::Cable,
+        },
+        BodyPart {
+            name: "quad".into(),
+            half_extents: params.quad_half_extents,
+            offset_along_cable: -params.quad_center_offset(),
+            rotation: BodyRotation::Quad,
+        },
+    ]
+}
+
+/// The PolySingle box (formulation §3.3) in the cable frame (z along the
+/// cable): from the payload's far face (`+h_p` along `q`) to the quadrotor's
+/// top face (`−(L + 2h_q)` along `q`), as wide as the wider of the quadrotor
+/// and payload boxes.
+pub fn single_box(params: &RobotParams) -> BodyPart {
+    let l = params.cable_length;
+    let hp = params.payload_half_extents;
+    let hq = params.quad_half_extents;
+    let near = hp[2];
+    let far = -(l + 2.0 * hq[2]);
+    BodyPart {
+        name: "single".into(),
+        half_extents: [hq[0].max(hp[0]), hq[1].max(hp[1]), (near - far) / 2.0],
+        offset_along_cable: (near + far) / 2.0,
+        rotation: BodyRotation::Cable,
+    }
+}
+
+/// The proper rotation nearest in spirit to `r` (Gram–Schmidt from the third
+/// column, then the first): the cable frame carries the authors' `+10⁻⁵` under
+/// its square root and is orthonormal only to about 10⁻⁵; exact geometry
+/// (distances, audits) uses this cleaned frame.
+pub fn orthonormalized(r: &Mat3<f64>) -> Mat3<f64> {
+    let z = vec3::normalize(&vec3::column(r, 2));
+    let x0 = vec3::column(r, 0);
+    let x = vec3::normalize(&vec3::sub(&x0, &vec3::scale_f(&z, vec3::dot(&x0, &z))));
+    let y = vec3::cross(&z, &x);
+    vec3::from_columns(&x, &y, &z)
 }
 
 fn check_inputs(p: &[f64; 3], a: &[f64; 3], params: &RobotParams) -> Result<(), DynamicsError> {

@@ -4,7 +4,7 @@
 
 use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_dynamics::{
-    body_poses, full_dynamics, quasi_static, single_box, FullInput, FullState, RobotParams,
+    full_dynamics, quasi_static, single_box, true_parts, FullInput, FullState, RobotParams,
 };
 use proptest::prelude::*;
 
@@ -13,8 +13,10 @@ fn pose_outputs<S: Scalar>(params: &RobotParams, z: &[S; 6]) -> Vec<S> {
     let p = [z[0], z[1], z[2]];
     let a = [z[3], z[4], z[5]];
     let mut out = Vec::new();
-    let poses = body_poses(params, &p, &a);
-    for pose in [poses.payload, poses.cable, poses.quad] {
+    let mut parts = true_parts(params);
+    parts.push(single_box(params));
+    for part in &parts {
+        let pose = part.pose(&p, &a, params.gravity);
         out.extend_from_slice(&pose.translation);
         for row in pose.rotation {
             out.extend_from_slice(&row);
@@ -25,11 +27,6 @@ fn pose_outputs<S: Scalar>(params: &RobotParams, z: &[S; 6]) -> Vec<S> {
     out.extend_from_slice(&qs.quad_position);
     out.push(qs.thrust);
     out.push(qs.tension);
-    let (_, sb) = single_box(params, 0.025, &p, &a);
-    out.extend_from_slice(&sb.translation);
-    for row in sb.rotation {
-        out.extend_from_slice(&row);
-    }
     out
 }
 

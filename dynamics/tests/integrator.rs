@@ -1,11 +1,10 @@
 //! ZOH step, trajectory sampling, the quasi-static map at hover, and bad input.
 #![allow(clippy::needless_range_loop)]
 
-use polyfly_ad::{Dual, Dual2};
+use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_dynamics::quasi_static::{attitude_from_thrust_axis, attitude_yaw0};
 use polyfly_dynamics::{
-    body_pose_jets, body_poses_checked, quasi_static_checked, zoh_step, DynamicsError,
-    JerkTrajectory, RobotParams,
+    quasi_static_checked, true_parts, zoh_step, DynamicsError, JerkTrajectory, RobotParams,
 };
 use proptest::prelude::*;
 
@@ -107,10 +106,12 @@ fn hover_gives_vertical_cable_and_identity_attitude() {
     assert_eq!(qs.quad_position, [p[0], p[1], p[2] + lq]);
     assert!((qs.thrust - params.total_mass() * params.gravity).abs() < 1e-12);
     assert!((qs.tension - params.payload_mass * params.gravity).abs() < 1e-12);
-    let poses = body_poses_checked(&params, &p, &[0.0; 3]).unwrap();
-    assert_eq!(poses.quad.rotation, eye);
-    assert_eq!(poses.payload.rotation, eye);
-    let rc = poses.cable.rotation;
+    let [payload, cable, quad] = <[_; 3]>::try_from(true_parts(&params)).unwrap();
+    let g = params.gravity;
+    assert_eq!(quad.pose(&p, &[0.0; 3], g).rotation, eye);
+    assert_eq!(payload.pose(&p, &[0.0; 3], g).rotation, eye);
+    let cable_pose = cable.pose(&p, &[0.0; 3], g);
+    let rc = cable_pose.rotation;
     let s = (1.0f64 / (1.0 + 1e-5)).sqrt();
     let expected = [
         [1.0 / (1.0f64 + 1e-5).sqrt(), 0.0, 0.0],
@@ -126,7 +127,7 @@ fn hover_gives_vertical_cable_and_identity_attitude() {
         }
     }
     assert_eq!(
-        poses.cable.translation,
+        cable_pose.translation,
         [p[0], p[1], p[2] + 0.5 * params.cable_length]
     );
 }
@@ -172,7 +173,7 @@ fn bad_inputs_are_errors() {
         Err(DynamicsError::NonFinite { .. })
     ));
     assert!(matches!(
-        body_pose_jets(&params, &[0.0; 3], &[0.0, 5.0, -params.gravity]),
+        quasi_static_checked(&params, &[0.0; 3], &[0.0, 5.0, -params.gravity]),
         Err(DynamicsError::AttitudeSingular { .. })
     ));
     let mut bad = params;
@@ -203,37 +204,60 @@ fn bad_inputs_are_errors() {
     ));
 }
 
-/// A fast straight pass through a thin wall: every knot is clear, the
-/// between-knot samples are not (the tunnelling of knot-only constraints).
-#[test]
-fn clearance_report_sees_between_knot_collisions() {
-    use polyfly_dynamics::clearance_report;
-    use polyfly_geometry::OrientedBox;
-    let params = RobotParams::default();
-    let x0 = [0.0, 0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-    let plan = JerkTrajectory::integrate(x0, vec![[0.0; 3]; 2], vec![0.2, 0.2]).unwrap();
-    let wall = OrientedBox::from_center_size(
-        [0.5, 0.0, 0.5],
-        [0.2, 2.0, 3.0],
-        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-    )
-    .unwrap()
-    .to_polytope();
-    let report = clearance_report(&params, &plan, &[wall], 20).unwrap();
-    assert_eq!(report.samples, 41);
-    let [payload, cable, quad] = report.parts;
-    // Knots at x = 0, 1, 2; wall x ∈ [0.4, 0.6]; hover attitude (a = 0).
-    assert!(
-        (payload.at_knots - 0.35).abs() < 1e-7,
-        "{}",
-        payload.at_knots
-    );
-    assert!((cable.at_knots - 0.39).abs() < 1e-7, "{}", cable.at_knots);
-    assert!((quad.at_knots - 0.30).abs() < 1e-7, "{}", quad.at_knots);
-    for part in [payload, cable, quad] {
-        assert!(part.overall < 0.0 && part.overlapping_samples > 0 && part.obstacle == Some(0));
-        assert!(part.time > 0.0 && part.time < 0.2);
+proptest! {
+    /// The closed-form ZOH Jacobian and weighted Hessian (what the planner NLP
+    /// runs) equal the second-order AD of the generic `zoh_step`.
+    #[test]
+    fn zoh_closed_forms_match_ad(
+        x in arb_state(),
+        u in prop::array::uniform3(-10.0f64..10.0),
+        h in 0.01f64..0.5,
+        y in prop::array::uniform9(-3.0f64..3.0),
+    ) {
+        use polyfly_dynamics::{zoh_jacobian, zoh_weighted_hessian};
+        // Inputs 0..9 the state, 9..12 the jerk, 12 the step.
+        let mut z = [0.0; 13];
+        z[..9].copy_from_slice(&x);
+        z[9..12].copy_from_slice(&u);
+        z[12] = h;
+        let v = Dual2::<13>::variables(z);
+        let xs: [Dual2<13>; 9] = std::array::from_fn(|i| v[i]);
+        let us = [v[9], v[10], v[11]];
+        let step = zoh_step(&xs, &us, v[12]);
+        let jac = zoh_jacobian(&x, &u, h);
+        let tol = |a: f64| 1e-12 * (1.0 + a.abs());
+        for d in 0..3 {
+            let gp = step[d].gradient();
+            let gv = step[3 + d].gradient();
+            let ga = step[6 + d].gradient();
+            prop_assert!((gp[3 + d] - jac.h).abs() < tol(jac.h));
+            prop_assert!((gp[6 + d] - jac.h2).abs() < tol(jac.h2));
+            prop_assert!((gp[9 + d] - jac.h3).abs() < tol(jac.h3));
+            prop_assert!((gv[6 + d] - jac.h).abs() < tol(jac.h));
+            prop_assert!((gv[9 + d] - jac.h2).abs() < tol(jac.h2));
+            prop_assert!((ga[9 + d] - jac.h).abs() < tol(jac.h));
+            for (j, g) in [gp, gv, ga].iter().enumerate() {
+                prop_assert!((g[12] - jac.d_h[3 * j + d]).abs() < tol(g[12]));
+                prop_assert!((g[d + 3 * j] - 1.0).abs() < 1e-15);
+            }
+        }
+        let mut lag = Dual2::<13>::cst(0.0);
+        for j in 0..9 {
+            lag += step[j] * y[j];
+        }
+        let hh = lag.hessian();
+        let closed = zoh_weighted_hessian(&y, &x, &u, h);
+        for d in 0..3 {
+            prop_assert!((hh[12][3 + d] - closed.h_v[d]).abs() < tol(closed.h_v[d]));
+            prop_assert!((hh[12][6 + d] - closed.h_a[d]).abs() < tol(closed.h_a[d]));
+            prop_assert!((hh[12][9 + d] - closed.h_u[d]).abs() < tol(closed.h_u[d]));
+        }
+        prop_assert!((hh[12][12] - closed.h_h).abs() < tol(closed.h_h));
+        // Nothing else: all other second derivatives vanish.
+        for i in 0..12 {
+            for j in 0..12 {
+                prop_assert!(hh[i][j] == 0.0);
+            }
+        }
     }
-    // Deepest payload overlap: centred in the wall, depth 0.05 + 0.1 = 0.15.
-    assert!((payload.overall + 0.15).abs() < 1e-7, "{}", payload.overall);
 }

@@ -2,10 +2,11 @@
 //! Jacobian + Hessian (target ≤ 2 µs), the dual SOCP, the SAT.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use polyfly_ad::Dual2;
 use polyfly_geometry::vec3;
 use polyfly_geometry::{
-    body_box, box_box_sat, box_distance, box_signed_distance, obca_dual_multipliers, ObcaPair,
-    OrientedBox, Pose, PoseJet, RigidTransform,
+    body_box, box_box_sat, box_distance, box_signed_distance, obca_dual_multipliers, BoxObcaBlock,
+    OrientedBox, PoseJet, RigidTransform,
 };
 use std::hint::black_box;
 
@@ -49,34 +50,26 @@ fn bench(c: &mut Criterion) {
     });
 
     // OBCA block with a θ-dependent pose jet (the quadrotor case).
-    let jet = PoseJet::from_generic(&[0.1, 0.2, 0.3], &[0.3, -0.4, 0.2], |th| Pose {
-        rotation: vec3::rpy(th[0], th[1], th[2]),
-        translation: [th[0] * 0.5, th[1] * 0.5, th[2] * 0.5],
-    });
-    let pair = ObcaPair::new(&body, &obs, true);
-    let mut jac = vec![0.0; pair.jacobian_pattern().len()];
-    let mut hess = vec![0.0; pair.hessian_pattern().len()];
+    let th = Dual2::<3>::variables([0.3, -0.4, 0.2]);
+    let rot = vec3::rpy(th[0], th[1], th[2]);
+    let off = [th[0] * 0.5, th[1] * 0.5, th[2] * 0.5];
+    let jet = PoseJet::<3>::from_dual(&[0.1, 0.2, 0.3], &off, &rot, true, true);
+    let block = BoxObcaBlock::new(obs.normals(), obs.offsets(), &[0.1, 0.1, 0.05]);
     let lo = [0.1, 0.0, 0.3, 0.0, 0.2, 0.05];
     let lb = [0.0, 0.2, 0.1, 0.0, 0.3, 0.0];
     let y = [1.0, -0.5, 0.3, 0.2, 0.7];
     c.bench_function("obca_block_value_jac_hess", |b| {
         b.iter(|| {
-            pair.evaluate(
-                black_box(&jet),
-                black_box(&lo),
-                black_box(&lb),
-                black_box(&y),
-                &mut jac,
-                &mut hess,
-            )
-            .unwrap()
+            let mut acc = 0.0;
+            let v = block.values(black_box(&jet), black_box(&lo), black_box(&lb));
+            block.jacobian(black_box(&jet), &lo, |_, _, x| acc += x);
+            let mut tt = [[0.0; 3]; 3];
+            block.hessian(black_box(&jet), &lo, &y, &mut tt, |_, _, x| acc += x);
+            (v, acc, tt)
         })
     });
     c.bench_function("obca_block_values_only", |b| {
-        b.iter(|| {
-            pair.values(black_box(&jet), black_box(&lo), black_box(&lb))
-                .unwrap()
-        })
+        b.iter(|| block.values(black_box(&jet), black_box(&lo), black_box(&lb)))
     });
 }
 

@@ -41,6 +41,7 @@ mod convex;
 pub mod distance;
 pub mod error;
 pub mod obca;
+pub mod obca_block;
 pub mod polytope;
 pub mod transform;
 pub mod vec3;
@@ -52,9 +53,9 @@ pub use distance::{
 };
 pub use error::GeometryError;
 pub use obca::{
-    box_obca_duals, obca_dual_multipliers, obca_infeasibility, obca_rows, ObcaDuals, ObcaLayout,
-    ObcaPair, PoseJet, OBCA_ROWS,
+    box_obca_duals, obca_dual_multipliers, obca_infeasibility, obca_rows, ObcaDuals, OBCA_ROWS,
 };
+pub use obca_block::{box_axis_faces, BlockVar, BoxObcaBlock, PoseJet};
 pub use polytope::Polytope;
 pub use transform::{Pose, RigidTransform};
 pub use vec3::Mat3;

@@ -5,8 +5,8 @@ use polyfly_ad::{Dual, Dual2, Scalar};
 use polyfly_geometry::obca::{obca_dual_multipliers, obca_rows};
 use polyfly_geometry::vec3;
 use polyfly_geometry::{
-    body_box, box_h_rep_posed, GeometryError, ObcaPair, OrientedBox, Polytope, Pose, PoseJet,
-    RigidTransform,
+    body_box, box_h_rep_posed, BlockVar, BoxObcaBlock, GeometryError, OrientedBox, Polytope, Pose,
+    PoseJet, RigidTransform,
 };
 use proptest::prelude::*;
 
@@ -150,24 +150,6 @@ fn bad_boxes_and_poses_are_errors() {
         obca_rows(&body, &obs, &pose, &[0.0; 5], &[0.0; 6]),
         Err(GeometryError::WrongLength { .. })
     ));
-    let pair = ObcaPair::new(&body, &obs, false);
-    let jet = PoseJet::constant(&pose);
-    assert!(pair.values(&jet, &[0.0; 6], &[0.0; 7]).is_err());
-    let mut small = [0.0; 3];
-    assert!(pair
-        .evaluate(
-            &jet,
-            &[0.0; 6],
-            &[0.0; 6],
-            &[1.0; 5],
-            &mut small,
-            &mut [0.0; 100]
-        )
-        .is_err());
-    // A θ-dependent jet into a pair prepared without θ columns.
-    let mut jet_theta = jet;
-    jet_theta.depends_on_theta = true;
-    assert!(pair.values(&jet_theta, &[0.0; 6], &[0.0; 6]).is_err());
     // The dual SOCP is fine at overlap: bound 0.
     let d = obca_dual_multipliers(&body, &obs, &RigidTransform::identity()).unwrap();
     assert!(d.bound.abs() < 1e-7);
@@ -228,7 +210,7 @@ proptest! {
 
     /// The generic OBCA rows with a pose parametrised by (rpy, t) and all
     /// multipliers: Dual2 against central differences, and the fast block with a
-    /// PoseJet built by `PoseJet::from_generic` against Dual2.
+    /// `BoxObcaBlock` on a `PoseJet` against Dual2.
     #[test]
     fn obca_rows_derivatives_vs_fd(
         z0 in prop::array::uniform6(-2.0f64..2.0),
@@ -263,16 +245,12 @@ proptest! {
             }
         }
         // Fast block: θ = rpy angles, translation t = p + (θ-dependent offset).
-        let offset = |th: &[Dual2<3>; 3]| Pose {
-            rotation: vec3::rpy(th[0], th[1], th[2]),
-            translation: [th[0] * th[1], th[2].sin(), th[0].cos()],
-        };
         let theta = [z0[0], z0[1], z0[2]];
-        let jet = PoseJet::from_generic(&p, &theta, offset);
-        let pair = ObcaPair::new(&body, &obs, true);
-        let mut jac = vec![0.0; pair.jacobian_pattern().len()];
-        let mut hess = vec![0.0; pair.hessian_pattern().len()];
-        pair.evaluate(&jet, &lam[..6], &lam[6..], &y, &mut jac, &mut hess).unwrap();
+        let th = Dual2::<3>::variables(theta);
+        let rot = vec3::rpy(th[0], th[1], th[2]);
+        let off = [th[0] * th[1], th[2].sin(), th[0].cos()];
+        let jet = PoseJet::<3>::from_dual(&p, &off, &rot, true, true);
+        let block = BoxObcaBlock::new(obs.normals(), obs.offsets(), &[0.2, 0.1, 0.05]);
         // Reference: the generic rows over (p, θ, λ) with Dual2<18>.
         let mut w0 = [0.0; 18];
         w0[..3].copy_from_slice(&p);
@@ -285,12 +263,42 @@ proptest! {
             translation: [wd[0] + th[0] * th[1], wd[1] + th[2].sin(), wd[2] + th[0].cos()],
         };
         let reference = obca_rows(&body, &obs, &pose, &wd[6..12], &wd[12..18]).unwrap();
-        for (&(r, c), v) in pair.jacobian_pattern().iter().zip(&jac) {
-            prop_assert!((v - reference[r].gradient()[c]).abs() < 1e-10);
+        let col = |v: BlockVar| match v {
+            BlockVar::Position(d) => d,
+            BlockVar::Theta(k) => 3 + k,
+            BlockVar::LambdaObstacle(j) => 6 + j,
+            BlockVar::LambdaBody(f) => 12 + f,
+        };
+        let values = block.values(&jet, &lam[..6], &lam[6..]);
+        for r in 0..5 {
+            prop_assert!((values[r] - reference[r].re()).abs() < 1e-12);
         }
-        for (&(r, c), v) in pair.hessian_pattern().iter().zip(&hess) {
-            let h: f64 = (0..5).map(|k| y[k] * reference[k].hessian_entry(r, c)).sum();
-            prop_assert!((v - h).abs() < 1e-9);
+        let mut jac = [[0.0; 18]; 5];
+        block.jacobian(&jet, &lam[..6], |r, v, x| jac[r][col(v)] += x);
+        for r in 0..5 {
+            for c in 0..18 {
+                prop_assert!((jac[r][c] - reference[r].gradient()[c]).abs() < 1e-10, "J[{r}][{c}]");
+            }
+        }
+        let mut hess = [[0.0; 18]; 18];
+        let mut tt = [[0.0; 3]; 3];
+        block.hessian(&jet, &lam[..6], &y, &mut tt, |a, b, x| {
+            let (i, j) = (col(a), col(b));
+            hess[i][j] += x;
+            if i != j {
+                hess[j][i] += x;
+            }
+        });
+        for k in 0..3 {
+            for l in 0..3 {
+                hess[3 + k][3 + l] += tt[k][l];
+            }
+        }
+        for i in 0..18 {
+            for j in 0..18 {
+                let h: f64 = (0..5).map(|k| y[k] * reference[k].hessian_entry(i, j)).sum();
+                prop_assert!((hess[i][j] - h).abs() < 1e-9, "H[{i}][{j}] {} vs {h}", hess[i][j]);
+            }
         }
     }
 }

@@ -13,10 +13,8 @@
 use polyfly_geometry::{body_box, polytope_signed_distance, Polytope, RigidTransform};
 use rayon::prelude::*;
 
-use crate::nlp::pose::{pose_map, rotation_exact};
-use crate::nlp::{true_parts, BodyPart};
-use crate::plan::GRAVITY;
 use crate::scene::Scene;
+use polyfly_dynamics::{true_parts, zoh_step, BodyPart, GRAVITY};
 
 /// The clearance of one (part, obstacle) pair.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,13 +55,6 @@ impl ClearanceReport {
     }
 }
 
-/// Vertices of `{y : A y ≤ b}` (empty if the polytope is invalid).
-pub fn polytope_vertices(a: &[[f64; 3]], b: &[f64]) -> Vec<[f64; 3]> {
-    Polytope::new(a, b)
-        .map(|p| p.vertices().to_vec())
-        .unwrap_or_default()
-}
-
 /// Knot-wise trajectory data the report is computed from.
 struct Motion<'a> {
     p: &'a [[f64; 3]],
@@ -79,12 +70,10 @@ impl Motion<'_> {
         if k >= self.dt.len() {
             return (self.p[k], self.a[k]);
         }
-        let (p, v, a, u) = (self.p[k], self.v[k], self.a[k], self.u[k]);
-        let pos = std::array::from_fn(|d| {
-            p[d] + v[d] * tau + a[d] * tau * tau / 2.0 + u[d] * tau * tau * tau / 6.0
-        });
-        let acc = std::array::from_fn(|d| a[d] + u[d] * tau);
-        (pos, acc)
+        let (p, v, a) = (self.p[k], self.v[k], self.a[k]);
+        let start = [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]];
+        let s = zoh_step(&start, &self.u[k], tau);
+        ([s[0], s[1], s[2]], [s[6], s[7], s[8]])
     }
 }
 
@@ -98,10 +87,8 @@ struct Pair<'a> {
 
 impl Pair<'_> {
     fn pose(&self, p: [f64; 3], a: [f64; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
-        let q = pose_map(a, GRAVITY).q;
-        let c = self.part.offset_along_cable;
-        let t = [p[0] + c * q[0], p[1] + c * q[1], p[2] + c * q[2]];
-        (t, rotation_exact(self.part.rotation, a, GRAVITY))
+        let pose = self.part.pose_exact(&p, &a, GRAVITY);
+        (pose.translation, pose.rotation)
     }
 
     /// A lower bound of the signed distance: the largest gap along the face normals
@@ -161,7 +148,7 @@ pub fn clearance_report(
     dts: &[f64],
     samples_per_step: usize,
 ) -> ClearanceReport {
-    let parts = true_parts(&scene.robot);
+    let parts = true_parts(&scene.robot.params());
     let motion = Motion {
         p: positions,
         v: velocities,

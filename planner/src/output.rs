@@ -8,10 +8,9 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::nlp::pose::{pose_map, rotation_f64};
-use crate::nlp::BodyRotation;
-use crate::plan::{quaternion_wxyz, Plan, GRAVITY};
+use crate::plan::{quaternion_wxyz, Plan};
 use crate::scene::{Scene, Vec3};
+use polyfly_dynamics::{pose_map, GRAVITY};
 
 /// Largest spacing of the CSV samples, s (100 Hz); the actual spacing is
 /// `T / ceil(T / CSV_MAX_SPACING_S)` so that both ends are sampled.
@@ -288,7 +287,8 @@ pub fn uniform_samples(plan: &Plan, scene: &Scene, max_spacing_s: f64) -> Vec<Sa
                 total * k as f64 / count as f64
             };
             let (p, v, a, u) = state_at(plan, t);
-            let q = pose_map(a, GRAVITY).q;
+            let map = pose_map(&a, GRAVITY);
+            let q = map.q;
             Sample {
                 t,
                 position: p,
@@ -297,7 +297,7 @@ pub fn uniform_samples(plan: &Plan, scene: &Scene, max_spacing_s: f64) -> Vec<Sa
                 jerk: u,
                 cable_direction: q,
                 quad_position: [0, 1, 2].map(|k| p[k] - offset * q[k]),
-                quad_attitude_wxyz: quaternion_wxyz(&rotation_f64(BodyRotation::Quad, a, GRAVITY)),
+                quad_attitude_wxyz: quaternion_wxyz(&map.quad),
             }
         })
         .collect()

@@ -8,12 +8,10 @@ use thiserror::Error;
 
 use crate::clearance::{clearance_report, ClearanceReport};
 use crate::guess::{initial_guess, GuessError, GuessOptions, InitialGuess};
-use crate::nlp::pose::{pose_map, rotation_f64};
-use crate::nlp::{
-    ActivationRule, BodyRotation, DtChangeForm, NlpData, ObstacleData, PlanningNlp, RobotModel,
-};
+use crate::nlp::{ActivationRule, DtChangeForm, NlpData, ObstacleData, PlanningNlp, RobotModel};
 use crate::scene::{Scene, VelocityInit};
 use crate::warm_start::{dual_warm_start, WarmStartReport};
+use polyfly_dynamics::{pose_map, zoh_step, GRAVITY};
 
 /// How to plan: the model, overrides of the scene's settings, and solver options.
 #[derive(Clone, Debug)]
@@ -349,11 +347,11 @@ pub fn nlp_data(
     }
 }
 
-/// Gravity of every scene, m/s².
-pub const GRAVITY: f64 = 9.81;
-
 fn obstacle_data(o: &crate::scene::Obstacle) -> ObstacleData {
-    let vertices = crate::clearance::polytope_vertices(&o.a, &o.b);
+    let vertices = o
+        .polytope()
+        .map(|p| p.vertices().to_vec())
+        .unwrap_or_default();
     let n = vertices.len().max(1) as f64;
     let mut center = [0.0; 3];
     for v in &vertices {
@@ -496,13 +494,13 @@ pub fn solve_prepared_with<E>(
         cable_direction: traj
             .accelerations
             .iter()
-            .map(|a| pose_map(*a, GRAVITY).q)
+            .map(|a| pose_map(a, GRAVITY).q)
             .collect(),
         quad_position: traj.quad_positions(&scene),
         quad_attitude_wxyz: traj
             .accelerations
             .iter()
-            .map(|a| quaternion_wxyz(&rotation_f64(BodyRotation::Quad, *a, GRAVITY)))
+            .map(|a| quaternion_wxyz(&pose_map(a, GRAVITY).quad))
             .collect(),
         dt: traj.dts.clone(),
         payload_position: traj.positions.clone(),
@@ -544,7 +542,7 @@ struct Trajectory {
 
 impl Trajectory {
     fn from_x(l: &crate::nlp::Layout, x: &[f64]) -> Self {
-        let n = l.knots;
+        let n = l.steps;
         let v3 = |i: usize| [x[i], x[i + 1], x[i + 2]];
         Trajectory {
             positions: (0..=n).map(|k| v3(l.x(k, 0))).collect(),
@@ -584,7 +582,7 @@ impl Trajectory {
             .iter()
             .zip(&self.accelerations)
             .map(|(p, a)| {
-                let q = pose_map(*a, GRAVITY).q;
+                let q = pose_map(a, GRAVITY).q;
                 [p[0] - off * q[0], p[1] - off * q[1], p[2] - off * q[2]]
             })
             .collect()
@@ -604,14 +602,13 @@ impl Trajectory {
                 self.accelerations[k],
                 self.jerks[k],
             );
+            let start = [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]];
+            let end = zoh_step(&start, &u, h);
             for j in 0..3 {
-                let pn = p[j] + v[j] * h + a[j] * h * h / 2.0 + u[j] * h * h * h / 6.0;
-                let vn = v[j] + a[j] * h + u[j] * h * h / 2.0;
-                let an = a[j] + u[j] * h;
                 dyn_def = dyn_def
-                    .max((self.positions[k + 1][j] - pn).abs())
-                    .max((self.velocities[k + 1][j] - vn).abs())
-                    .max((self.accelerations[k + 1][j] - an).abs());
+                    .max((self.positions[k + 1][j] - end[j]).abs())
+                    .max((self.velocities[k + 1][j] - end[3 + j]).abs())
+                    .max((self.accelerations[k + 1][j] - end[6 + j]).abs());
                 bound = bound.max(over(u[j], -d.jerk_max[j], d.jerk_max[j]));
             }
             bound = bound.max(over(h, d.dt_min, d.dt_max));

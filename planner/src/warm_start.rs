@@ -14,7 +14,6 @@ use std::time::Instant;
 use polyfly_geometry::{body_box, obca_dual_multipliers, Polytope, RigidTransform};
 use rayon::prelude::*;
 
-use crate::nlp::pose::{pose_map, rotation_exact};
 use crate::nlp::PlanningNlp;
 
 /// Added to every multiplier so that it starts strictly inside `λ ≥ 0`.
@@ -70,11 +69,8 @@ pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
             let i = layout.x(b.knot, 0);
             let p = [x_ro[i], x_ro[i + 1], x_ro[i + 2]];
             let a = [x_ro[i + 6], x_ro[i + 7], x_ro[i + 8]];
-            let q = pose_map(a, g).q;
-            let c = part.offset_along_cable;
-            let t = [p[0] + c * q[0], p[1] + c * q[1], p[2] + c * q[2]];
-            let r = rotation_exact(part.rotation, a, g);
-            let pose = RigidTransform::new(r, t).ok()?;
+            let exact = part.pose_exact(&p, &a, g);
+            let pose = RigidTransform::new(exact.rotation, exact.translation).ok()?;
             let duals = obca_dual_multipliers(body, obstacle, &pose).ok()?;
             Some((duals.lambda_obstacle, duals.lambda_body, duals.bound))
         })

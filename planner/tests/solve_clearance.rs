@@ -3,10 +3,9 @@
 //! on a 400-per-step grid (never above it, at most 0.1 mm below it: the report
 //! refines the minimum between samples), and the knot minima are exact.
 
+use polyfly_dynamics::true_parts;
 use polyfly_geometry::{body_box, polytope_signed_distance, Polytope, RigidTransform};
 use polyfly_planner::clearance::clearance_report;
-use polyfly_planner::nlp::pose::{pose_map, rotation_exact};
-use polyfly_planner::nlp::true_parts;
 use polyfly_planner::scene::{parse_scene, SceneSource};
 use std::path::Path;
 
@@ -53,7 +52,7 @@ fn clearance_report_matches_a_dense_exact_audit() {
     assert_eq!(report.failures, 0);
     let o = &scene.obstacles[0];
     let obstacle = Polytope::new(&o.a, &o.b).unwrap();
-    for (pi, part) in true_parts(&scene.robot).iter().enumerate() {
+    for (pi, part) in true_parts(&scene.robot.params()).iter().enumerate() {
         let body = body_box(part.half_extents).unwrap();
         let dist = |k: usize, tau: f64| {
             let (pk, vk, ak, u) = (p[k], v[k], a[k], jerks.get(k).copied().unwrap_or([0.0; 3]));
@@ -61,10 +60,8 @@ fn clearance_report_matches_a_dense_exact_audit() {
                 pk[d] + vk[d] * tau + ak[d] * tau * tau / 2.0 + u[d] * tau.powi(3) / 6.0
             });
             let acc: [f64; 3] = std::array::from_fn(|d| ak[d] + u[d] * tau);
-            let q = pose_map(acc, 9.81).q;
-            let c = part.offset_along_cable;
-            let t = [pos[0] + c * q[0], pos[1] + c * q[1], pos[2] + c * q[2]];
-            let tf = RigidTransform::new(rotation_exact(part.rotation, acc, 9.81), t).unwrap();
+            let pose = part.pose_exact(&pos, &acc, 9.81);
+            let tf = RigidTransform::new(pose.rotation, pose.translation).unwrap();
             polytope_signed_distance(&body.transformed(&tf), &obstacle)
                 .unwrap()
                 .value

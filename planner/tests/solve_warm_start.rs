@@ -5,7 +5,6 @@
 
 mod solve_common;
 use polyfly_geometry::{body_box, polytope_signed_distance, Polytope, RigidTransform};
-use polyfly_planner::nlp::pose::{pose_map, rotation_exact};
 use polyfly_planner::nlp::RowKind;
 use polyfly_planner::plan::{prepare_nlp, PlanOptions};
 use polyfly_solver::NlpProblem;
@@ -32,11 +31,8 @@ fn check(name: &str) {
                     [x0[k], x0[k + 1], x0[k + 2]],
                     [x0[k + 6], x0[k + 7], x0[k + 8]],
                 );
-                let q = pose_map(a, data.gravity).q;
-                let c = part.offset_along_cable;
-                let t = [p[0] + c * q[0], p[1] + c * q[1], p[2] + c * q[2]];
-                let tf =
-                    RigidTransform::new(rotation_exact(part.rotation, a, data.gravity), t).unwrap();
+                let pose = part.pose_exact(&p, &a, data.gravity);
+                let tf = RigidTransform::new(pose.rotation, pose.translation).unwrap();
                 let o = &data.obstacles[b.obstacle];
                 let obstacle = Polytope::new(&o.normals, &o.offsets).unwrap();
                 let body = body_box(part.half_extents).unwrap().transformed(&tf);

@@ -5,53 +5,7 @@
 //! obstacles as polytopes and the robot's body parts as boxes placed along the
 //! cable. `plan()` fills it from a `Scene`; tests can fill it by hand.
 
-/// How the body frame of a robot part is turned at a knot, as a function of the
-/// payload acceleration `a` (the quasi-static attitude, yaw 0).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum BodyRotation {
-    /// Axis-aligned (`R = I`): the payload box, and the quadrotor box of the
-    /// orientation-agnostic ablation.
-    Identity,
-    /// The cable frame `R_c(a)`: columns `[(e₁ − q_x q)/s, (q × e₁)/s, q]`,
-    /// `s = √(q_y² + q_z² + 10⁻⁵)`; its z axis is the cable direction `q`.
-    Cable,
-    /// The quadrotor attitude `R_Q(a) = [b₁, b₂, b₃]` with `b₃ = −q`, yaw 0.
-    Quad,
-}
-
-/// One robot part: an axis-aligned box in its body frame, centred on the cable line.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BodyPart {
-    /// Name for logs ("payload", "cable", "quad", "single").
-    pub name: String,
-    /// Half sizes of the box along the body x, y, z axes, metres.
-    pub half_extents: [f64; 3],
-    /// Signed distance of the box centre from the payload centre along the
-    /// cable direction `q` (quadrotor → payload), metres: the centre is
-    /// `p + offset · q`, so the quadrotor box has `offset = −(L + h/2)`.
-    pub offset_along_cable: f64,
-    /// How the box turns with the acceleration.
-    pub rotation: BodyRotation,
-}
-
-impl BodyPart {
-    /// The 6 face normals of the box in its body frame, in the order +z, −z, +x, −x, +y, −y.
-    pub const FACE_NORMALS: [[f64; 3]; 6] = [
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-    ];
-
-    /// Right-hand sides `b_B` of the box `{z : A_B z ≤ b_B}` in the face order of
-    /// [`BodyPart::FACE_NORMALS`].
-    pub fn face_offsets(&self) -> [f64; 6] {
-        let [hx, hy, hz] = self.half_extents;
-        [hz, hz, hx, hx, hy, hy]
-    }
-}
+pub use polyfly_dynamics::{BodyPart, BodyRotation};
 
 /// One obstacle: the convex polytope `{y : A y ≤ b}` in the world frame, rows normalised.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,16 +2,33 @@
 //!
 //! The order is stage-wise: for each knot `k < N` the state `x_k` (9), the jerk
 //! `u_k` (3), the step `dt_k`, then the OBCA multipliers of that knot (for each
-//! active (obstacle, part): `λ_O` then `λ_B`); the last knot's state `x_N` ends
-//! the vector. Rows follow the same knot order (see [`RowKind`]).
+//! active (obstacle, part): `λ_O` then `λ_B`), then those of the interior
+//! samples of step `k` (at `τ = s·dt_k`, [`InteriorSample`]); the last knot's
+//! state `x_N` ends the vector. Rows follow the same order (see [`RowKind`]).
 
 use super::data::{DtChangeForm, NlpData};
 
-/// The collision rows and multipliers of one (knot, obstacle, part).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A collision block inside a step: obstacle `obstacle` against part `part` at
+/// `τ = fraction · dt_step` into step `step` (continuous safety).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InteriorSample {
+    /// Step index `k < N`.
+    pub step: usize,
+    /// Obstacle index (scene order).
+    pub obstacle: usize,
+    /// Body part index (order of [`NlpData::parts`]).
+    pub part: usize,
+    /// `s ∈ (0, 1)`: where in the step the block sits.
+    pub fraction: f64,
+}
+
+/// The collision rows and multipliers of one (knot or interior time, obstacle, part).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CollisionBlock {
-    /// Knot index `k < N`.
+    /// Knot index `k < N` (for an interior block: its step).
     pub knot: usize,
+    /// `0` at the knot; `s ∈ (0, 1)` for an interior block at `τ = s·dt_k`.
+    pub fraction: f64,
     /// Obstacle index (scene order).
     pub obstacle: usize,
     /// Body part index (order of [`NlpData::parts`]).
@@ -35,7 +52,8 @@ pub enum RowKind {
     JerkLast(usize),
     /// Bound on `dt_k − dt_{k−1}` at step `k ≥ 1`.
     DtChange(usize),
-    /// OBCA distance `−b_B·λ_B + (A_O t − b_O)·λ_O ≥ β` of block `i`.
+    /// OBCA distance `−b_B·λ_B + (A_O t − b_O)·λ_O ≥ β` of block `i` (block `i`'s
+    /// 3 rotation rows and its norm row follow).
     Dist(usize),
     /// OBCA rotation equality, body axis `j`, of block `i`: `(A_Bᵀλ_B + Rᵀ A_Oᵀλ_O)_j = 0`.
     Rot(usize, usize),
@@ -52,8 +70,8 @@ pub enum RowKind {
 /// Index maps of the NLP.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Layout {
-    /// Number of steps `N`.
-    pub knots: usize,
+    /// Number of steps `N` (knots `0..=N`).
+    pub steps: usize,
     /// First variable of each knot `0..=N` (the state `x_k`).
     pub knot_start: Vec<usize>,
     /// The collision blocks, in knot order.
@@ -87,8 +105,13 @@ impl Layout {
         self.rows.len()
     }
 
-    /// Builds the layout. `active(k, m)` says whether obstacle `m` is constrained at knot `k`.
-    pub fn new(data: &NlpData, active: &dyn Fn(usize, usize) -> bool) -> Self {
+    /// Builds the layout. `active(k, m)` says whether obstacle `m` is constrained
+    /// at knot `k`; `interior` adds blocks inside steps (any order).
+    pub fn new(
+        data: &NlpData,
+        active: &dyn Fn(usize, usize) -> bool,
+        interior: &[InteriorSample],
+    ) -> Self {
         let n_knots = data.knots;
         let mut knot_start = Vec::with_capacity(n_knots + 1);
         let mut blocks = Vec::new();
@@ -125,6 +148,7 @@ impl Layout {
                     rows.push(RowKind::Norm(index));
                     blocks.push(CollisionBlock {
                         knot: k,
+                        fraction: 0.0,
                         obstacle: m,
                         part,
                         lam_o,
@@ -132,6 +156,26 @@ impl Layout {
                         row,
                     });
                 }
+            }
+            for sample in interior.iter().filter(|s| s.step == k) {
+                let index = blocks.len();
+                let lam_o = next;
+                next += data.obstacles[sample.obstacle].normals.len();
+                let lam_b = next;
+                next += 6;
+                let row = rows.len();
+                rows.push(RowKind::Dist(index));
+                rows.extend((0..3).map(|j| RowKind::Rot(index, j)));
+                rows.push(RowKind::Norm(index));
+                blocks.push(CollisionBlock {
+                    knot: k,
+                    fraction: sample.fraction,
+                    obstacle: sample.obstacle,
+                    part: sample.part,
+                    lam_o,
+                    lam_b,
+                    row,
+                });
             }
             knot_blocks.push(first..blocks.len());
             rows.extend((0..9).map(|j| RowKind::Dyn(j, k)));
@@ -144,7 +188,7 @@ impl Layout {
             rows.extend((3..8).map(RowKind::Rest));
         }
         Layout {
-            knots: n_knots,
+            steps: n_knots,
             knot_start,
             blocks,
             knot_blocks,
@@ -160,7 +204,7 @@ impl Layout {
         }
         let k = self.knot_start.partition_point(|&s| s <= i) - 1;
         let off = i - self.knot_start[k];
-        if k == self.knots || off < 9 {
+        if k == self.steps || off < 9 {
             return Some(format!("X[{off},{k}]"));
         }
         if off < 12 {
@@ -174,10 +218,11 @@ impl Layout {
         let b = self.blocks[self.knot_blocks[k].start + block_pos - 1];
         let obstacle = &data.obstacles[b.obstacle].name;
         let part = &data.parts[b.part].name;
+        let at = block_time(&b);
         Some(if i < b.lam_b {
-            format!("lamO[{obstacle},{part},{},{k}]", i - b.lam_o)
+            format!("lamO[{obstacle},{part},{},{at}]", i - b.lam_o)
         } else {
-            format!("lamB[{obstacle},{part},{},{k}]", i - b.lam_b)
+            format!("lamB[{obstacle},{part},{},{at}]", i - b.lam_b)
         })
     }
 
@@ -189,7 +234,7 @@ impl Layout {
             (
                 &data.obstacles[b.obstacle].name,
                 &data.parts[b.part].name,
-                b.knot,
+                block_time(&b),
             )
         };
         Some(match kind {
@@ -216,5 +261,14 @@ impl Layout {
             RowKind::GoalEq(c) => format!("goal[{c}]"),
             RowKind::Rest(c) => format!("rest_goal[{c}]"),
         })
+    }
+}
+
+/// The time label of a block in names: `k` at a knot, `k+s` inside step `k`.
+fn block_time(b: &CollisionBlock) -> String {
+    if b.fraction == 0.0 {
+        b.knot.to_string()
+    } else {
+        format!("{}+{}", b.knot, b.fraction)
     }
 }

@@ -12,11 +12,17 @@
 //! bounds are variable bounds, which gives the same feasible set as the authors'
 //! rows with a better-posed NLP (no rows duplicating a bound).
 //!
-//! Derivatives are exact. The dynamics and costs are polynomial and differentiated
-//! by hand; the collision rows are linear in `p` and in the multipliers and depend
-//! on `a` only through the pose map, whose jets come from [`pose::KnotPose`]
-//! (forward-mode AD with 3 inputs, once per knot), so each block's Jacobian and
-//! Hessian are short sums of products.
+//! Every equation comes from the crate that owns it: the zero-order-hold step
+//! and its closed-form derivatives from `polyfly-dynamics`
+//! ([`polyfly_dynamics::zoh_step`], [`polyfly_dynamics::zoh_jacobian`],
+//! [`polyfly_dynamics::zoh_weighted_hessian`]), the OBCA rows of a box and their
+//! closed-form derivatives from `polyfly-geometry` ([`BoxObcaBlock`]) on the pose
+//! jets of [`pose`] (the dynamics crate's quasi-static map on dual numbers), the
+//! cost from [`objective`]. This module only places them in the layout.
+//!
+//! With continuous safety, collision blocks may also sit inside a step (at
+//! `τ = s·dt_k`, [`InteriorSample`]): their pose is a function of the whole step
+//! `(x_k, u_k, dt_k)` through the exact polynomial motion.
 
 // Index loops over 3-vectors mirror the formulas (∂/∂a_l, row d) more clearly than iterators.
 #![allow(clippy::needless_range_loop)]
@@ -24,23 +30,36 @@
 pub mod data;
 pub mod layout;
 pub mod models;
+pub mod objective;
 pub mod pose;
 
 pub use data::{ActivationRule, BodyPart, BodyRotation, DtChangeForm, NlpData, ObstacleData};
-pub use layout::{CollisionBlock, Layout, RowKind};
-pub use models::{single_box, true_parts, RobotModel, UnknownModel};
+pub use layout::{CollisionBlock, InteriorSample, Layout, RowKind};
+pub use models::{RobotModel, UnknownModel};
 
+use polyfly_dynamics::{zoh_jacobian, zoh_step, zoh_weighted_hessian};
+use polyfly_geometry::{BlockVar, BoxObcaBlock, PoseJet};
 use polyfly_solver::{EvalError, InitialMultipliers, NlpDims, NlpProblem, SparsityPattern};
-use pose::{Jet, KnotPose};
+use pose::INTERIOR_THETA;
 
-/// The planning NLP: data, layout, starting point and the per-knot pose cache.
+/// The planning NLP: data, layout, starting point and the pose-jet caches.
 #[derive(Clone, Debug)]
 pub struct PlanningNlp {
     data: NlpData,
     layout: Layout,
     x0: Vec<f64>,
     multipliers: Option<InitialMultipliers>,
-    poses: Vec<KnotPose>,
+    /// `(p_k, a_k)` the knot jets were taken at, per knot (`NaN` before the first).
+    knot_at: Vec<[f64; 6]>,
+    /// Pose jets at the knots, `k · parts + part`.
+    knot_jets: Vec<PoseJet<3>>,
+    /// The blocks inside steps (indices into `layout.blocks`), their jets and the
+    /// step variables (`x_k, u_k, dt_k`) those were taken at.
+    interior: Vec<usize>,
+    interior_jets: Vec<PoseJet<INTERIOR_THETA>>,
+    interior_at: Vec<[f64; 13]>,
+    /// For every block, its index in `interior` (`usize::MAX` at a knot).
+    interior_of_block: Vec<usize>,
     /// First `Dyn` row of each step.
     dyn_row: Vec<usize>,
     /// The `DtChange` row of each step (`usize::MAX` if none).
@@ -85,25 +104,35 @@ impl<S: Sink> Lower<'_, S> {
     }
 }
 
-/// The pose of one part at a knot: centre `t`, its derivative in `a`, and `w = A_Oᵀλ_O`.
-struct PartPose<'p> {
-    t: [f64; 3],
-    /// `∂t_i/∂a_l = c ∂q_i/∂a_l`.
-    dt_da: [[f64; 3]; 3],
-    /// `c`, the offset along the cable.
-    c: f64,
-    rot: &'p [[Jet; 3]; 3],
-    /// Whether the pose depends on `a` at all.
-    nonlinear: bool,
+/// The global column of a block's local variable. At a knot `θ = a_k`; inside
+/// step `k`, `θ = (v_k, a_k, u_k, dt_k)` (see [`pose`]).
+#[inline]
+fn block_column(l: &Layout, b: &CollisionBlock, v: BlockVar) -> usize {
+    let k = b.knot;
+    match v {
+        BlockVar::Position(d) => l.x(k, d),
+        BlockVar::Theta(t) if b.fraction == 0.0 => l.x(k, 6 + t),
+        BlockVar::Theta(t) if t < 6 => l.x(k, 3 + t),
+        BlockVar::Theta(t) if t < 9 => l.u(k, t - 6),
+        BlockVar::Theta(_) => l.dt(k),
+        BlockVar::LambdaObstacle(j) => b.lam_o + j,
+        BlockVar::LambdaBody(f) => b.lam_b + f,
+    }
 }
 
 impl PlanningNlp {
-    /// Builds the NLP. `x0` is the starting point in the layout's order (see
-    /// [`PlanningNlp::layout`] and [`PlanningNlp::pack_initial_point`]).
+    /// Builds the NLP with collision rows at the knots (the paper's formulation).
+    /// The starting point is 0 until [`PlanningNlp::set_initial_point`].
     pub fn new(data: NlpData) -> Self {
+        Self::with_interior(data, &[])
+    }
+
+    /// Builds the NLP with collision rows at the knots and at the given interior
+    /// samples of the steps (continuous safety).
+    pub fn with_interior(data: NlpData, interior: &[InteriorSample]) -> Self {
         let active = activation_mask(&data);
         let n_obs = data.obstacles.len();
-        let layout = Layout::new(&data, &|k, m| active[k * n_obs + m]);
+        let layout = Layout::new(&data, &|k, m| active[k * n_obs + m], interior);
         let mut dyn_row = vec![0; data.knots];
         let mut dt_row = vec![usize::MAX; data.knots];
         for (r, kind) in layout.rows.iter().enumerate() {
@@ -113,13 +142,40 @@ impl PlanningNlp {
                 _ => {}
             }
         }
+        let interior: Vec<usize> = (0..layout.blocks.len())
+            .filter(|&i| layout.blocks[i].fraction != 0.0)
+            .collect();
+        let mut interior_of_block = vec![usize::MAX; layout.blocks.len()];
+        for (j, &i) in interior.iter().enumerate() {
+            interior_of_block[i] = j;
+        }
+        let n_parts = data.parts.len();
         let x0 = vec![0.0; layout.n];
+        let blank3 = PoseJet::<3>::from_dual(
+            &[0.0; 3],
+            &[polyfly_solver::ad::Dual2::<3>::constant(0.0); 3],
+            &polyfly_geometry::vec3::identity(),
+            false,
+            false,
+        );
+        let blank10 = PoseJet::<INTERIOR_THETA>::from_dual(
+            &[0.0; 3],
+            &[polyfly_solver::ad::Dual2::<INTERIOR_THETA>::constant(0.0); 3],
+            &polyfly_geometry::vec3::identity(),
+            false,
+            false,
+        );
         let mut nlp = PlanningNlp {
+            knot_at: vec![[f64::NAN; 6]; data.knots],
+            knot_jets: vec![blank3; data.knots * n_parts],
+            interior_jets: vec![blank10; interior.len()],
+            interior_at: vec![[f64::NAN; 13]; interior.len()],
+            interior,
+            interior_of_block,
             data,
             layout,
             x0,
             multipliers: None,
-            poses: Vec::new(),
             dyn_row,
             dt_row,
         };
@@ -164,13 +220,13 @@ impl PlanningNlp {
     ) -> Vec<f64> {
         let l = &self.layout;
         let mut x = vec![0.0; l.n];
-        for (k, s) in states.iter().enumerate().take(l.knots + 1) {
+        for (k, s) in states.iter().enumerate().take(l.steps + 1) {
             x[l.x(k, 0)..l.x(k, 0) + 9].copy_from_slice(s);
         }
-        for (k, u) in jerks.iter().enumerate().take(l.knots) {
+        for (k, u) in jerks.iter().enumerate().take(l.steps) {
             x[l.u(k, 0)..l.u(k, 0) + 3].copy_from_slice(u);
         }
-        for (k, &dt) in dts.iter().enumerate().take(l.knots) {
+        for (k, &dt) in dts.iter().enumerate().take(l.steps) {
             x[l.dt(k)] = dt;
         }
         x
@@ -187,19 +243,39 @@ impl PlanningNlp {
         std::array::from_fn(|j| x[i + j])
     }
 
+    /// Recomputes the pose jets whose inputs changed.
     fn update_poses(&mut self, x: &[f64]) {
-        let n = self.data.knots;
         let g = self.data.gravity;
-        if self.poses.len() != n {
-            self.poses = (0..n)
-                .map(|k| KnotPose::at(acc(&self.layout, x, k), g))
-                .collect();
-            return;
+        let n_parts = self.data.parts.len();
+        for k in 0..self.layout.steps {
+            let i = self.layout.x(k, 0);
+            let at: [f64; 6] = [x[i], x[i + 1], x[i + 2], x[i + 6], x[i + 7], x[i + 8]];
+            if at != self.knot_at[k] {
+                self.knot_at[k] = at;
+                pose::knot_jets(
+                    &self.data.parts,
+                    &[at[0], at[1], at[2]],
+                    &[at[3], at[4], at[5]],
+                    g,
+                    &mut self.knot_jets[k * n_parts..(k + 1) * n_parts],
+                );
+            }
         }
-        for k in 0..n {
-            let a = acc(&self.layout, x, k);
-            if self.poses[k].a != a {
-                self.poses[k] = KnotPose::at(a, g);
+        for (j, &bi) in self.interior.iter().enumerate() {
+            let b = self.layout.blocks[bi];
+            let i = self.layout.x(b.knot, 0);
+            let at: [f64; 13] = std::array::from_fn(|c| x[i + c]);
+            if at != self.interior_at[j] {
+                self.interior_at[j] = at;
+                let s: [f64; 9] = std::array::from_fn(|c| at[c]);
+                self.interior_jets[j] = pose::interior_jet(
+                    &self.data.parts[b.part],
+                    &s,
+                    &[at[9], at[10], at[11]],
+                    at[12],
+                    b.fraction,
+                    g,
+                );
             }
         }
     }
@@ -211,38 +287,31 @@ impl PlanningNlp {
         Ok(())
     }
 
-    fn part_pose(&self, k: usize, part: usize, x: &[f64]) -> PartPose<'_> {
-        let bp = &self.data.parts[part];
-        let pose = &self.poses[k];
-        let c = bp.offset_along_cable;
-        let i = self.layout.x(k, 0);
-        let t = std::array::from_fn(|d| x[i + d] + c * pose.q[d].v);
-        let dt_da = std::array::from_fn(|d| std::array::from_fn(|l| c * pose.q[d].d[l]));
-        PartPose {
-            t,
-            dt_da,
-            c,
-            rot: pose.rotation(bp.rotation),
-            nonlinear: c != 0.0 || bp.rotation != BodyRotation::Identity,
-        }
+    /// The geometry block of collision block `b`.
+    fn obca(&self, b: &CollisionBlock) -> BoxObcaBlock<'_> {
+        let obs = &self.data.obstacles[b.obstacle];
+        BoxObcaBlock::new(
+            &obs.normals,
+            &obs.offsets,
+            &self.data.parts[b.part].half_extents,
+        )
     }
 
-    /// `w = A_Oᵀ λ_O` of a block.
-    fn dual_normal(&self, b: &CollisionBlock, x: &[f64]) -> [f64; 3] {
-        let obs = &self.data.obstacles[b.obstacle];
-        let mut w = [0.0; 3];
-        for (j, n) in obs.normals.iter().enumerate() {
-            let l = x[b.lam_o + j];
-            for d in 0..3 {
-                w[d] += n[d] * l;
-            }
-        }
-        w
+    /// `λ_O` of block `b` in `x`.
+    fn lambda_obstacle<'x>(&self, b: &CollisionBlock, x: &'x [f64]) -> &'x [f64] {
+        &x[b.lam_o..b.lam_o + self.data.obstacles[b.obstacle].normals.len()]
+    }
+
+    /// The pose jet of a block at a knot.
+    #[inline]
+    fn knot_jet(&self, b: &CollisionBlock) -> &PoseJet<3> {
+        &self.knot_jets[b.knot * self.data.parts.len() + b.part]
     }
 
     fn jacobian_traverse<S: Sink>(&self, x: &[f64], sink: &mut S) {
         let l = &self.layout;
-        let n = l.knots;
+        let n = l.steps;
+        let mut zoh = zoh_jacobian(&[0.0; 9], &[0.0; 3], 0.0);
         for (r, kind) in l.rows.iter().enumerate() {
             match *kind {
                 RowKind::Start(j) => sink.put(r, l.x(0, j), 1.0),
@@ -262,82 +331,45 @@ impl PlanningNlp {
                         }
                     }
                 }
+                // The whole block (its 5 rows in order) at its first row.
                 RowKind::Dist(i) => {
                     let b = &l.blocks[i];
-                    let pp = self.part_pose(b.knot, b.part, x);
-                    let w = self.dual_normal(b, x);
-                    for d in 0..3 {
-                        sink.put(r, l.x(b.knot, d), w[d]);
-                    }
-                    if pp.c != 0.0 {
-                        for m in 0..3 {
-                            let v = (0..3).map(|d| w[d] * pp.dt_da[d][m]).sum();
-                            sink.put(r, l.x(b.knot, 6 + m), v);
-                        }
-                    }
-                    let obs = &self.data.obstacles[b.obstacle];
-                    for (j, nrm) in obs.normals.iter().enumerate() {
-                        sink.put(r, b.lam_o + j, dot(*nrm, pp.t) - obs.offsets[j]);
-                    }
-                    let bb = self.data.parts[b.part].face_offsets();
-                    for (f, bf) in bb.iter().enumerate() {
-                        sink.put(r, b.lam_b + f, -bf);
+                    let block = self.obca(b);
+                    let lam = self.lambda_obstacle(b, x);
+                    let put = |row: usize, v: BlockVar, value: f64| {
+                        sink.put(b.row + row, block_column(l, b, v), value)
+                    };
+                    match self.interior_of_block[i] {
+                        usize::MAX => block.jacobian(self.knot_jet(b), lam, put),
+                        j => block.jacobian(&self.interior_jets[j], lam, put),
                     }
                 }
-                RowKind::Rot(i, c) => {
-                    let b = &l.blocks[i];
-                    let pp = self.part_pose(b.knot, b.part, x);
-                    let rot = pp.rot;
-                    if self.data.parts[b.part].rotation != BodyRotation::Identity {
-                        let w = self.dual_normal(b, x);
-                        for m in 0..3 {
-                            let v = (0..3).map(|d| rot[d][c].d[m] * w[d]).sum();
-                            sink.put(r, l.x(b.knot, 6 + m), v);
-                        }
-                    }
-                    let obs = &self.data.obstacles[b.obstacle];
-                    for (j, nrm) in obs.normals.iter().enumerate() {
-                        let v = (0..3).map(|d| rot[d][c].v * nrm[d]).sum();
-                        sink.put(r, b.lam_o + j, v);
-                    }
-                    // A_Bᵀλ_B: faces (+z, −z, +x, −x, +y, −y); axis c uses faces 2c+2, 2c+3 mod 6.
-                    let (fp, fm) = body_faces(c);
-                    sink.put(r, b.lam_b + fp, 1.0);
-                    sink.put(r, b.lam_b + fm, -1.0);
-                }
-                RowKind::Norm(i) => {
-                    let b = &l.blocks[i];
-                    let w = self.dual_normal(b, x);
-                    let obs = &self.data.obstacles[b.obstacle];
-                    for (j, nrm) in obs.normals.iter().enumerate() {
-                        sink.put(r, b.lam_o + j, 2.0 * dot(*nrm, w));
-                    }
-                }
+                RowKind::Rot(..) | RowKind::Norm(_) => {}
                 RowKind::Dyn(j, k) => {
-                    let h = x[l.dt(k)];
-                    let s = self.state(x, k);
-                    let u = self.jerk(x, k);
+                    // −∂Φ/∂(x_k, u_k, dt_k) of the residual x_{k+1} − Φ; the 9 rows
+                    // of a step are consecutive, from j = 0.
+                    if j == 0 {
+                        zoh = zoh_jacobian(&self.state(x, k), &self.jerk(x, k), x[l.dt(k)]);
+                    }
+                    let jac = &zoh;
                     let d = j % 3;
                     sink.put(r, l.x(k + 1, j), 1.0);
                     sink.put(r, l.x(k, j), -1.0);
-                    let (v, a) = (s[3 + d], s[6 + d]);
                     match j / 3 {
                         0 => {
-                            sink.put(r, l.x(k, 3 + d), -h);
-                            sink.put(r, l.x(k, 6 + d), -h * h / 2.0);
-                            sink.put(r, l.u(k, d), -h * h * h / 6.0);
-                            sink.put(r, l.dt(k), -(v + a * h + u[d] * h * h / 2.0));
+                            sink.put(r, l.x(k, 3 + d), -jac.h);
+                            sink.put(r, l.x(k, 6 + d), -jac.h2);
+                            sink.put(r, l.u(k, d), -jac.h3);
                         }
                         1 => {
-                            sink.put(r, l.x(k, 6 + d), -h);
-                            sink.put(r, l.u(k, d), -h * h / 2.0);
-                            sink.put(r, l.dt(k), -(a + u[d] * h));
+                            sink.put(r, l.x(k, 6 + d), -jac.h);
+                            sink.put(r, l.u(k, d), -jac.h2);
                         }
                         _ => {
-                            sink.put(r, l.u(k, d), -h);
-                            sink.put(r, l.dt(k), -u[d]);
+                            sink.put(r, l.u(k, d), -jac.h);
                         }
                     }
+                    sink.put(r, l.dt(k), -jac.d_h[j]);
                 }
                 RowKind::GoalEq(j) | RowKind::Rest(j) => sink.put(r, l.x(n, j), 1.0),
             }
@@ -347,26 +379,12 @@ impl PlanningNlp {
     fn hessian_traverse<S: Sink>(&self, x: &[f64], of: f64, y: &[f64], sink: &mut S) {
         let l = &self.layout;
         let data = &self.data;
-        let n = l.knots;
-        let inv_n = 1.0 / n as f64;
-        let wg = 2.0 * data.guess_weight * inv_n * of;
-        let wu = 2.0 * data.input_smoothness_weight * inv_n * of;
-        let wtd = 2.0 * data.dt_change_weight * inv_n * of;
+        let n = l.steps;
+        let w = objective::hessian_weights(data, of);
         let squared_dt = data.dt_change_form == DtChangeForm::Squared;
         let mut h = Lower(sink);
         for k in 0..n {
-            // Cost: guess pull on positions.
-            for d in 0..3 {
-                h.put(l.x(k, d), l.x(k, d), wg);
-            }
-            // Cost: jerk smoothness Σ ‖U_{i+1} − U_i‖², i = 0..N−2.
-            let pairs = (k >= 1) as usize + (k + 1 < n) as usize;
-            for d in 0..3 {
-                h.put(l.u(k, d), l.u(k, d), wu * pairs as f64);
-                if k >= 1 {
-                    h.put(l.u(k, d), l.u(k - 1, d), -wu);
-                }
-            }
+            objective::hessian_step(l, &w, k, |i, j, v| h.put(i, j, v));
             // dt change: cost α_td and the squared rows.
             let row_y = |kk: usize| {
                 if kk < n && self.dt_row[kk] != usize::MAX && squared_dt {
@@ -376,85 +394,53 @@ impl PlanningNlp {
                 }
             };
             let dt_pairs = (k >= 1) as usize + (k + 1 < n) as usize;
-            let mut diag = wtd * dt_pairs as f64;
+            let mut diag = w.dt_change * dt_pairs as f64;
             if k >= 1 {
                 diag += 2.0 * row_y(k);
             }
             if k + 1 < n {
                 diag += 2.0 * row_y(k + 1);
             }
-            // Dynamics of step k.
-            let hdt = x[l.dt(k)];
-            let s = self.state(x, k);
-            let u = self.jerk(x, k);
+            // Dynamics of step k: the residual is x_{k+1} − Φ, so −∇²(y·Φ).
             let r0 = self.dyn_row[k];
+            let yk: [f64; 9] = std::array::from_fn(|j| y[r0 + j]);
+            let zh = zoh_weighted_hessian(&yk, &self.state(x, k), &self.jerk(x, k), x[l.dt(k)]);
             for d in 0..3 {
-                let yp = y[r0 + d];
-                let yv = y[r0 + 3 + d];
-                let ya = y[r0 + 6 + d];
-                h.put(l.dt(k), l.x(k, 3 + d), -yp);
-                h.put(l.dt(k), l.x(k, 6 + d), -yp * hdt - yv);
-                h.put(l.dt(k), l.u(k, d), -yp * hdt * hdt / 2.0 - yv * hdt - ya);
-                diag += -yp * (s[6 + d] + u[d] * hdt) - yv * u[d];
+                h.put(l.dt(k), l.x(k, 3 + d), -zh.h_v[d]);
+                h.put(l.dt(k), l.x(k, 6 + d), -zh.h_a[d]);
+                h.put(l.dt(k), l.u(k, d), -zh.h_u[d]);
             }
+            diag -= zh.h_h;
             h.put(l.dt(k), l.dt(k), diag);
             if k >= 1 {
-                h.put(l.dt(k), l.dt(k - 1), -wtd - 2.0 * row_y(k));
+                h.put(l.dt(k), l.dt(k - 1), -w.dt_change - 2.0 * row_y(k));
             }
-            // Collision blocks of knot k.
+            // Collision blocks of knot k: the a_k a_k entries summed over its blocks.
             let mut aa = [[0.0; 3]; 3];
             let mut any_nonlinear = false;
             for bi in l.knot_blocks[k].clone() {
                 let b = &l.blocks[bi];
-                let pp = self.part_pose(k, b.part, x);
-                let obs = &data.obstacles[b.obstacle];
-                let w = self.dual_normal(b, x);
-                let yd = y[b.row];
-                let yr = [y[b.row + 1], y[b.row + 2], y[b.row + 3]];
-                let yn = y[b.row + 4];
-                let pose = &self.poses[k];
-                let rotating = data.parts[b.part].rotation != BodyRotation::Identity;
-                if pp.nonlinear {
-                    any_nonlinear = true;
-                    for lm in 0..3 {
-                        for mm in 0..3 {
-                            let mut v = 0.0;
-                            if pp.c != 0.0 {
-                                v += yd
-                                    * pp.c
-                                    * (0..3).map(|d| w[d] * pose.q[d].h[lm][mm]).sum::<f64>();
+                let block = self.obca(b);
+                let lam = self.lambda_obstacle(b, x);
+                let yb: [f64; 5] = std::array::from_fn(|r| y[b.row + r]);
+                let mut put = |u: BlockVar, v: BlockVar, value: f64| {
+                    h.put(block_column(l, b, u), block_column(l, b, v), value)
+                };
+                match self.interior_of_block[bi] {
+                    usize::MAX => {
+                        let jet = self.knot_jet(b);
+                        any_nonlinear |= jet.depends_on_theta();
+                        block.hessian(jet, lam, &yb, &mut aa, &mut put);
+                    }
+                    j => {
+                        let jet = &self.interior_jets[j];
+                        let mut tt = [[0.0; INTERIOR_THETA]; INTERIOR_THETA];
+                        block.hessian(jet, lam, &yb, &mut tt, &mut put);
+                        for p in 0..INTERIOR_THETA {
+                            for q in 0..=p {
+                                put(BlockVar::Theta(p), BlockVar::Theta(q), tt[p][q]);
                             }
-                            if rotating {
-                                for (c, yc) in yr.iter().enumerate() {
-                                    v += yc
-                                        * (0..3)
-                                            .map(|d| pp.rot[d][c].h[lm][mm] * w[d])
-                                            .sum::<f64>();
-                                }
-                            }
-                            aa[lm][mm] += v;
                         }
-                    }
-                }
-                for (j, nrm) in obs.normals.iter().enumerate() {
-                    let lj = b.lam_o + j;
-                    for d in 0..3 {
-                        h.put(lj, l.x(k, d), yd * nrm[d]);
-                    }
-                    if pp.nonlinear {
-                        for m in 0..3 {
-                            let mut v = yd * (0..3).map(|d| nrm[d] * pp.dt_da[d][m]).sum::<f64>();
-                            if rotating {
-                                for (c, yc) in yr.iter().enumerate() {
-                                    v += yc
-                                        * (0..3).map(|d| pp.rot[d][c].d[m] * nrm[d]).sum::<f64>();
-                                }
-                            }
-                            h.put(lj, l.x(k, 6 + m), v);
-                        }
-                    }
-                    for (jj, nrm2) in obs.normals.iter().enumerate().take(j + 1) {
-                        h.put(lj, b.lam_o + jj, 2.0 * yn * dot(*nrm, *nrm2));
                     }
                 }
             }
@@ -487,26 +473,6 @@ impl PlanningNlp {
         }
         worst
     }
-}
-
-/// The body faces of axis `c` (0 = x, 1 = y, 2 = z) in the order +z, −z, +x, −x, +y, −y.
-#[inline]
-fn body_faces(c: usize) -> (usize, usize) {
-    match c {
-        0 => (2, 3),
-        1 => (4, 5),
-        _ => (0, 1),
-    }
-}
-
-#[inline]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn acc(l: &Layout, x: &[f64], k: usize) -> [f64; 3] {
-    let i = l.x(k, 6);
-    [x[i], x[i + 1], x[i + 2]]
 }
 
 /// The authors' activation mask, `knots × obstacles` (row-major); all true without a rule.
@@ -550,7 +516,7 @@ impl NlpProblem for PlanningNlp {
     fn bounds(&self, x_l: &mut [f64], x_u: &mut [f64], g_l: &mut [f64], g_u: &mut [f64]) {
         let l = &self.layout;
         let d = &self.data;
-        let n = l.knots;
+        let n = l.steps;
         x_l.fill(f64::NEG_INFINITY);
         x_u.fill(f64::INFINITY);
         for k in 0..n {
@@ -644,61 +610,12 @@ impl NlpProblem for PlanningNlp {
 
     fn eval_f(&mut self, x: &[f64]) -> Result<f64, EvalError> {
         Self::check_finite(x)?;
-        let l = &self.layout;
-        let d = &self.data;
-        let n = l.knots;
-        let mut guess = 0.0;
-        let mut smooth = 0.0;
-        let mut time = 0.0;
-        let mut dt_change = 0.0;
-        for k in 0..n {
-            for j in 0..3 {
-                guess += (x[l.x(k, j)] - d.guess_positions[k][j]).powi(2);
-            }
-            if k + 1 < n {
-                for j in 0..3 {
-                    smooth += (x[l.u(k + 1, j)] - x[l.u(k, j)]).powi(2);
-                }
-            }
-            time += x[l.dt(k)];
-            if k >= 1 {
-                dt_change += (x[l.dt(k)] - x[l.dt(k - 1)]).powi(2);
-            }
-        }
-        Ok((d.guess_weight * guess
-            + d.input_smoothness_weight * smooth
-            + d.time_weight * time
-            + d.dt_change_weight * dt_change)
-            / n as f64)
+        Ok(objective::value(&self.data, &self.layout, x))
     }
 
     fn eval_grad_f(&mut self, x: &[f64], grad: &mut [f64]) -> Result<(), EvalError> {
         Self::check_finite(x)?;
-        let l = &self.layout;
-        let d = &self.data;
-        let n = l.knots;
-        let inv_n = 1.0 / n as f64;
-        grad.fill(0.0);
-        for k in 0..n {
-            for j in 0..3 {
-                grad[l.x(k, j)] =
-                    2.0 * d.guess_weight * inv_n * (x[l.x(k, j)] - d.guess_positions[k][j]);
-            }
-            if k + 1 < n {
-                for j in 0..3 {
-                    let diff = x[l.u(k + 1, j)] - x[l.u(k, j)];
-                    let v = 2.0 * d.input_smoothness_weight * inv_n * diff;
-                    grad[l.u(k + 1, j)] += v;
-                    grad[l.u(k, j)] -= v;
-                }
-            }
-            grad[l.dt(k)] += d.time_weight * inv_n;
-            if k >= 1 {
-                let v = 2.0 * d.dt_change_weight * inv_n * (x[l.dt(k)] - x[l.dt(k - 1)]);
-                grad[l.dt(k)] += v;
-                grad[l.dt(k - 1)] -= v;
-            }
-        }
+        objective::gradient(&self.data, &self.layout, x, grad);
         Ok(())
     }
 
@@ -707,62 +624,42 @@ impl NlpProblem for PlanningNlp {
         self.update_poses(x);
         let l = &self.layout;
         let d = &self.data;
-        let n = l.knots;
+        let n = l.steps;
+        let mut step = [0.0; 9];
         for (r, kind) in l.rows.iter().enumerate() {
-            g[r] = match *kind {
-                RowKind::Start(j) => x[l.x(0, j)] - if j < 3 { d.start[j] } else { 0.0 },
-                RowKind::JerkFirst(j) => x[l.u(0, j)],
-                RowKind::JerkLast(j) => x[l.u(n - 1, j)],
+            match *kind {
+                RowKind::Start(j) => g[r] = x[l.x(0, j)] - if j < 3 { d.start[j] } else { 0.0 },
+                RowKind::JerkFirst(j) => g[r] = x[l.u(0, j)],
+                RowKind::JerkLast(j) => g[r] = x[l.u(n - 1, j)],
                 RowKind::DtChange(k) => {
                     let diff = x[l.dt(k)] - x[l.dt(k - 1)];
-                    match d.dt_change_form {
+                    g[r] = match d.dt_change_form {
                         DtChangeForm::Squared => diff * diff,
                         DtChangeForm::Linear => diff,
-                    }
+                    };
                 }
+                // The whole block (its 5 rows) at its first row.
                 RowKind::Dist(i) => {
                     let b = &l.blocks[i];
-                    let pp = self.part_pose(b.knot, b.part, x);
-                    let obs = &d.obstacles[b.obstacle];
-                    let bb = d.parts[b.part].face_offsets();
-                    let mut v = 0.0;
-                    for (j, nrm) in obs.normals.iter().enumerate() {
-                        v += x[b.lam_o + j] * (dot(*nrm, pp.t) - obs.offsets[j]);
-                    }
-                    for (f, bf) in bb.iter().enumerate() {
-                        v -= bf * x[b.lam_b + f];
-                    }
-                    v
-                }
-                RowKind::Rot(i, c) => {
-                    let b = &l.blocks[i];
-                    let pp = self.part_pose(b.knot, b.part, x);
-                    let w = self.dual_normal(b, x);
-                    let (fp, fm) = body_faces(c);
-                    x[b.lam_b + fp] - x[b.lam_b + fm]
-                        + (0..3).map(|dd| pp.rot[dd][c].v * w[dd]).sum::<f64>()
-                }
-                RowKind::Norm(i) => {
-                    let w = self.dual_normal(&l.blocks[i], x);
-                    dot(w, w)
-                }
-                RowKind::Dyn(j, k) => {
-                    let h = x[l.dt(k)];
-                    let s = self.state(x, k);
-                    let u = self.jerk(x, k);
-                    let next = x[l.x(k + 1, j)];
-                    let dd = j % 3;
-                    let (p, v, a) = (s[dd], s[3 + dd], s[6 + dd]);
-                    let step = match j / 3 {
-                        0 => p + v * h + a * h * h / 2.0 + u[dd] * h * h * h / 6.0,
-                        1 => v + a * h + u[dd] * h * h / 2.0,
-                        _ => a + u[dd] * h,
+                    let block = self.obca(b);
+                    let lam_o = self.lambda_obstacle(b, x);
+                    let lam_b = &x[b.lam_b..b.lam_b + 6];
+                    let rows = match self.interior_of_block[i] {
+                        usize::MAX => block.values(self.knot_jet(b), lam_o, lam_b),
+                        j => block.values(&self.interior_jets[j], lam_o, lam_b),
                     };
-                    next - step
+                    g[b.row..b.row + 5].copy_from_slice(&rows);
                 }
-                RowKind::GoalEq(j) => x[l.x(n, j)] - if j < 3 { d.goal[j] } else { 0.0 },
-                RowKind::Rest(j) => x[l.x(n, j)],
-            };
+                RowKind::Rot(..) | RowKind::Norm(_) => {}
+                RowKind::Dyn(j, k) => {
+                    if j == 0 {
+                        step = zoh_step(&self.state(x, k), &self.jerk(x, k), x[l.dt(k)]);
+                    }
+                    g[r] = x[l.x(k + 1, j)] - step[j];
+                }
+                RowKind::GoalEq(j) => g[r] = x[l.x(n, j)] - if j < 3 { d.goal[j] } else { 0.0 },
+                RowKind::Rest(j) => g[r] = x[l.x(n, j)],
+            }
         }
         Ok(())
     }

@@ -4,8 +4,8 @@
 use std::fmt;
 use std::str::FromStr;
 
-use crate::nlp::{BodyPart, BodyRotation};
 use crate::scene::Robot;
+use polyfly_dynamics::{single_box, true_parts, BodyPart, BodyRotation};
 
 /// Which robot geometry the NLP constrains.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -33,58 +33,14 @@ impl RobotModel {
     /// The boxes the NLP keeps `margin` away from every obstacle.
     pub fn planning_parts(self, robot: &Robot) -> Vec<BodyPart> {
         match self {
-            RobotModel::PolyFly => true_parts(robot),
+            RobotModel::PolyFly => true_parts(&robot.params()),
             RobotModel::Agnostic => {
-                let mut parts = true_parts(robot);
+                let mut parts = true_parts(&robot.params());
                 parts[2].rotation = BodyRotation::Identity;
                 parts
             }
-            RobotModel::Single => vec![single_box(robot)],
+            RobotModel::Single => vec![single_box(&robot.params())],
         }
-    }
-}
-
-/// The true robot: payload (axis-aligned), cable (cable frame) and quadrotor
-/// (attitude `R_Q`) boxes. Every plan's clearance is audited against these.
-pub fn true_parts(robot: &Robot) -> Vec<BodyPart> {
-    let l = robot.cable_length;
-    let w = robot.cable_half_width;
-    vec![
-        BodyPart {
-            name: "payload".into(),
-            half_extents: robot.payload_half_extents,
-            offset_along_cable: 0.0,
-            rotation: BodyRotation::Identity,
-        },
-        BodyPart {
-            name: "cable".into(),
-            half_extents: [w, w, l / 2.0],
-            offset_along_cable: -l / 2.0,
-            rotation: BodyRotation::Cable,
-        },
-        BodyPart {
-            name: "quad".into(),
-            half_extents: robot.quad_half_extents,
-            offset_along_cable: -(l + robot.quad_half_extents[2]),
-            rotation: BodyRotation::Quad,
-        },
-    ]
-}
-
-/// The PolySingle box in the cable frame (z along the cable): from the payload's
-/// far face (`+h_p` along `q`) to the quadrotor's top face (`−(L + 2h_q)` along `q`),
-/// as wide as the wider of the quadrotor and payload boxes.
-pub fn single_box(robot: &Robot) -> BodyPart {
-    let l = robot.cable_length;
-    let hp = robot.payload_half_extents;
-    let hq = robot.quad_half_extents;
-    let near = hp[2];
-    let far = -(l + 2.0 * hq[2]);
-    BodyPart {
-        name: "single".into(),
-        half_extents: [hq[0].max(hp[0]), hq[1].max(hp[1]), (near - far) / 2.0],
-        offset_along_cable: (near + far) / 2.0,
-        rotation: BodyRotation::Cable,
     }
 }
 

@@ -1,143 +1,64 @@
-//! The quasi-static pose map of the planner and its first and second derivatives
-//! with respect to the payload acceleration, per knot.
+//! The pose jets of the collision blocks: every part's box pose as a function
+//! of the NLP variables it depends on, with first and second derivatives, from
+//! the dynamics crate's quasi-static map ([`BodyPart::pose_from_map`]) run on
+//! [`Dual2`] numbers.
 //!
-//! Every robot part's pose at a knot depends on the payload position `p` (linearly,
-//! through the centre) and on the acceleration `a` (through the cable direction
-//! `q(a)` and the rotations `R_c(a)`, `R_Q(a)`). So the only nonlinear map of the
-//! collision rows has 3 inputs: its jets (value, 3-input gradient, 3×3 Hessian) are
-//! computed once per knot with [`Dual2<3>`] and shared by all obstacles and parts.
+//! - At knot `k` the pose is `t = p_k + c·q(a_k)`, `R(a_k)`: `θ = a_k` (`K = 3`),
+//!   one `Dual2<3>` pass per knot shared by all parts ([`knot_jets`]).
+//! - At `τ = s·dt_k` inside step `k` the payload state is the exact ZOH
+//!   polynomial ([`polyfly_dynamics::zoh_step`]) `P(τ) = p + vτ + aτ²/2 + uτ³/6`,
+//!   `A(τ) = a + uτ`, and the pose is `t = P(τ) + c·q(A(τ))`, `R(A(τ))`:
+//!   `θ = (v_k, a_k, u_k, dt_k)` (`K = 10`, [`interior_jet`]).
 
-use polyfly_dynamics::quasi_static::{attitude_yaw0, cable_direction, cable_rotation};
+use polyfly_dynamics::{pose_map, zoh_step, BodyPart, BodyRotation};
+use polyfly_geometry::PoseJet;
 use polyfly_solver::ad::{Dual2, Scalar};
 
-use super::data::BodyRotation;
+/// Number of pose parameters of an interior block: `v` (3), `a` (3), `u` (3), `dt`.
+pub const INTERIOR_THETA: usize = 10;
 
-/// The cable direction and the two rotations at one acceleration, generic over the scalar.
-#[derive(Clone, Copy, Debug)]
-pub struct PoseMap<S> {
-    /// Unit vector from the quadrotor to the payload, `q = −(a + g e₃)/‖a + g e₃‖`.
-    pub q: [S; 3],
-    /// Cable frame (row-major, `r[i][j]` = row i, column j).
-    pub cable: [[S; 3]; 3],
-    /// Quadrotor attitude, yaw 0 (row-major).
-    pub quad: [[S; 3]; 3],
-}
-
-/// `(q, R_c, R_Q)` at acceleration `a`, world frame, gravity `g` along −z (§3.1 of the
-/// formulation), from the dynamics crate's quasi-static map.
-pub fn pose_map<S: Scalar>(a: [S; 3], g: f64) -> PoseMap<S> {
-    let q = cable_direction(&a, g);
-    let b3 = [-q[0], -q[1], -q[2]];
-    PoseMap {
-        q,
-        cable: cable_rotation(&q),
-        quad: attitude_yaw0(&b3),
+/// The jets of every part at a knot with payload position `p` and acceleration
+/// `a`, written into `out` (one per part, in part order).
+pub fn knot_jets(parts: &[BodyPart], p: &[f64; 3], a: &[f64; 3], g: f64, out: &mut [PoseJet<3>]) {
+    let ad = Dual2::<3>::variables(*a);
+    let map = pose_map(&ad, g);
+    let zero = [Dual2::<3>::cst(0.0); 3];
+    for (part, jet) in parts.iter().zip(out.iter_mut()) {
+        let pose = part.pose_from_map(&zero, &map);
+        *jet = PoseJet::from_dual(
+            p,
+            &pose.translation,
+            &pose.rotation,
+            part.offset_along_cable != 0.0,
+            part.rotation != BodyRotation::Identity,
+        );
     }
 }
 
-/// Value, gradient and Hessian of one scalar with respect to `a`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Jet {
-    /// Value.
-    pub v: f64,
-    /// `∂/∂a_l`.
-    pub d: [f64; 3],
-    /// `∂²/∂a_l∂a_m` (full symmetric).
-    pub h: [[f64; 3]; 3],
-}
-
-impl Jet {
-    fn from_dual(x: &Dual2<3>) -> Self {
-        Jet {
-            v: x.value(),
-            d: *x.gradient(),
-            h: x.hessian(),
-        }
-    }
-    fn constant(v: f64) -> Self {
-        Jet {
-            v,
-            ..Default::default()
-        }
-    }
-}
-
-/// The jets of the pose map at one knot.
-#[derive(Clone, Debug, PartialEq)]
-pub struct KnotPose {
-    /// Acceleration the jets were taken at.
-    pub a: [f64; 3],
-    /// Jets of `q`.
-    pub q: [Jet; 3],
-    /// Jets of `R_c` (row-major).
-    pub cable: [[Jet; 3]; 3],
-    /// Jets of `R_Q` (row-major).
-    pub quad: [[Jet; 3]; 3],
-    /// `I` as constant jets.
-    pub identity: [[Jet; 3]; 3],
-}
-
-impl KnotPose {
-    /// Computes the jets at acceleration `a` (m/s²).
-    pub fn at(a: [f64; 3], g: f64) -> Self {
-        let ad = Dual2::<3>::variables(a);
-        let map = pose_map(ad, g);
-        let conv = |r: &[[Dual2<3>; 3]; 3]| r.map(|row| row.map(|x| Jet::from_dual(&x)));
-        KnotPose {
-            a,
-            q: map.q.map(|x| Jet::from_dual(&x)),
-            cable: conv(&map.cable),
-            quad: conv(&map.quad),
-            identity: std::array::from_fn(|i| {
-                std::array::from_fn(|j| Jet::constant(if i == j { 1.0 } else { 0.0 }))
-            }),
-        }
-    }
-
-    /// The rotation jets of a part.
-    pub fn rotation(&self, kind: BodyRotation) -> &[[Jet; 3]; 3] {
-        match kind {
-            BodyRotation::Identity => &self.identity,
-            BodyRotation::Cable => &self.cable,
-            BodyRotation::Quad => &self.quad,
-        }
-    }
-}
-
-/// The rotation of a part at acceleration `a`, plain `f64` (row-major).
-pub fn rotation_f64(kind: BodyRotation, a: [f64; 3], g: f64) -> [[f64; 3]; 3] {
-    let map = pose_map(a, g);
-    match kind {
-        BodyRotation::Identity => [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-        BodyRotation::Cable => map.cable,
-        BodyRotation::Quad => map.quad,
-    }
-}
-
-/// The proper rotation nearest in spirit to `r` (Gram–Schmidt from the third
-/// column, then the first): the cable frame of the NLP carries the authors'
-/// `+10⁻⁵` under its square root and is orthonormal only to about 10⁻⁵; exact
-/// geometry (distances, audits) uses this cleaned frame.
-pub fn orthonormalized(r: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let col = |j: usize| [r[0][j], r[1][j], r[2][j]];
-    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    let z0 = col(2);
-    let nz = norm(z0);
-    let z = z0.map(|c| c / nz);
-    let x0 = col(0);
-    let d = x0[0] * z[0] + x0[1] * z[1] + x0[2] * z[2];
-    let x1 = [x0[0] - d * z[0], x0[1] - d * z[1], x0[2] - d * z[2]];
-    let nx = norm(x1);
-    let x = x1.map(|c| c / nx);
-    let y = [
-        z[1] * x[2] - z[2] * x[1],
-        z[2] * x[0] - z[0] * x[2],
-        z[0] * x[1] - z[1] * x[0],
-    ];
-    [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]]
-}
-
-/// [`rotation_f64`] made exactly orthonormal ([`orthonormalized`]), for exact geometry.
-pub fn rotation_exact(kind: BodyRotation, a: [f64; 3], g: f64) -> [[f64; 3]; 3] {
-    orthonormalized(&rotation_f64(kind, a, g))
+/// The jet of `part` at the fraction `s ∈ (0, 1)` of step `k`, whose start state
+/// is `x` (p, v, a), jerk `u` and length `h`; `θ = (v, a, u, h)`.
+pub fn interior_jet(
+    part: &BodyPart,
+    x: &[f64; 9],
+    u: &[f64; 3],
+    h: f64,
+    s: f64,
+    g: f64,
+) -> PoseJet<INTERIOR_THETA> {
+    let th = Dual2::<INTERIOR_THETA>::variables([
+        x[3], x[4], x[5], x[6], x[7], x[8], u[0], u[1], u[2], h,
+    ]);
+    let zero = Dual2::<INTERIOR_THETA>::cst(0.0);
+    // The start state with p = 0: the position offset of the ZOH polynomial.
+    let start = [zero, zero, zero, th[0], th[1], th[2], th[3], th[4], th[5]];
+    let state = zoh_step(&start, &[th[6], th[7], th[8]], th[9] * s);
+    let map = pose_map(&[state[6], state[7], state[8]], g);
+    let pose = part.pose_from_map(&[state[0], state[1], state[2]], &map);
+    PoseJet::from_dual(
+        &[x[0], x[1], x[2]],
+        &pose.translation,
+        &pose.rotation,
+        true,
+        part.rotation != BodyRotation::Identity,
+    )
 }

@@ -3,10 +3,15 @@
 use super::*;
 
 fn box_obstacle(name: &str, c: [f64; 3], half: [f64; 3]) -> ObstacleData {
-    let normals = BodyPart::FACE_NORMALS.to_vec();
+    let normals = polyfly_geometry::BOX_FACE_NORMALS.to_vec();
     let offsets = normals
         .iter()
-        .map(|n| dot(*n, c) + n[0].abs() * half[0] + n[1].abs() * half[1] + n[2].abs() * half[2])
+        .map(|n| {
+            crate::scene::dot(*n, c)
+                + n[0].abs() * half[0]
+                + n[1].abs() * half[1]
+                + n[2].abs() * half[2]
+        })
         .collect();
     ObstacleData {
         name: name.into(),
@@ -92,7 +97,7 @@ fn test_point(nlp: &PlanningNlp, seed: u64) -> Vec<f64> {
     };
     let n = nlp.layout().n;
     let mut x: Vec<f64> = (0..n).map(|_| rnd()).collect();
-    for k in 0..nlp.layout().knots {
+    for k in 0..nlp.layout().steps {
         x[nlp.layout().dt(k)] = 0.1 + 0.05 * rnd();
         for j in 6..9 {
             x[nlp.layout().x(k, j)] = 2.0 * rnd();
