@@ -1,7 +1,8 @@
 //! # polyfly-ad
 //!
 //! Forward-mode automatic differentiation: the [`Scalar`] trait, dual numbers for
-//! first derivatives ([`Dual`]) and a second-order type for Hessians ([`Dual2`]).
+//! first derivatives ([`Dual`]), a second-order type for Hessians ([`Dual2`]),
+//! and outward-rounded interval arithmetic ([`Interval`]) for enclosures.
 //! The dynamics and geometry crates are written against [`Scalar`] and depend on
 //! this crate only; the solver re-exports it as `polyfly_solver::ad`.
 //!
@@ -36,9 +37,11 @@
 mod dual;
 mod dual2;
 mod elementary;
+mod interval;
 mod ops;
 mod scalar;
 
 pub use dual::Dual;
 pub use dual2::Dual2;
+pub use interval::Interval;
 pub use scalar::Scalar;

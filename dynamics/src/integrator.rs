@@ -17,13 +17,11 @@ pub type PayloadState<S> = [S; 9];
 /// Generic over the scalar so that `h` may be a decision variable.
 #[inline]
 pub fn zoh_step<S: Scalar>(x: &PayloadState<S>, u: &[S; 3], h: S) -> PayloadState<S> {
-    let h2 = h * h * 0.5;
-    let h3 = h2 * h * (1.0 / 3.0);
     let mut out = *x;
     for k in 0..3 {
         let (p, v, a) = (x[k], x[3 + k], x[6 + k]);
-        out[k] = p + v * h + a * h2 + u[k] * h3;
-        out[3 + k] = v + a * h + u[k] * h2;
+        out[k] = p + v * h + a * h * h / 2.0 + u[k] * h * h * h / 6.0;
+        out[3 + k] = v + a * h + u[k] * h * h / 2.0;
         out[6 + k] = a + u[k] * h;
     }
     out
@@ -57,11 +55,10 @@ pub fn zoh_jacobian(x: &PayloadState<f64>, u: &[f64; 3], h: f64) -> ZohJacobian 
         d_h[3 + k] = end[6 + k];
         d_h[6 + k] = u[k];
     }
-    let h2 = h * h * 0.5;
     ZohJacobian {
         h,
-        h2,
-        h3: h2 * h * (1.0 / 3.0),
+        h2: h * h / 2.0,
+        h3: h * h * h / 6.0,
         d_h,
     }
 }
@@ -99,7 +96,7 @@ pub fn zoh_weighted_hessian(
         let (yp, yv, ya) = (y[d], y[3 + d], y[6 + d]);
         out.h_v[d] = yp;
         out.h_a[d] = yp * h + yv;
-        out.h_u[d] = yp * h * h * 0.5 + yv * h + ya;
+        out.h_u[d] = yp * h * h / 2.0 + yv * h + ya;
         out.h_h += yp * (x[6 + d] + u[d] * h) + yv * u[d];
     }
     out

@@ -201,10 +201,12 @@ impl BodyPart {
     }
 
     /// The pose with an exactly orthonormal rotation ([`orthonormalized`]), for
-    /// exact geometry (distances, audits).
-    pub fn pose_exact(&self, p: &[f64; 3], a: &[f64; 3], gravity: f64) -> Pose<f64> {
+    /// exact geometry (distances, audits, the clearance certificate), generic.
+    pub fn pose_exact<S: Scalar>(&self, p: &[S; 3], a: &[S; 3], gravity: f64) -> Pose<S> {
         let mut pose = self.pose(p, a, gravity);
-        pose.rotation = orthonormalized(&pose.rotation);
+        if self.rotation == BodyRotation::Cable {
+            pose.rotation = orthonormalized(&pose.rotation);
+        }
         pose
     }
 }
@@ -257,10 +259,10 @@ pub fn single_box(params: &RobotParams) -> BodyPart {
 /// column, then the first): the cable frame carries the authors' `+10⁻⁵` under
 /// its square root and is orthonormal only to about 10⁻⁵; exact geometry
 /// (distances, audits) uses this cleaned frame.
-pub fn orthonormalized(r: &Mat3<f64>) -> Mat3<f64> {
+pub fn orthonormalized<S: Scalar>(r: &Mat3<S>) -> Mat3<S> {
     let z = vec3::normalize(&vec3::column(r, 2));
     let x0 = vec3::column(r, 0);
-    let x = vec3::normalize(&vec3::sub(&x0, &vec3::scale_f(&z, vec3::dot(&x0, &z))));
+    let x = vec3::normalize(&vec3::sub(&x0, &vec3::scale(&z, vec3::dot(&x0, &z))));
     let y = vec3::cross(&z, &x);
     vec3::from_columns(&x, &y, &z)
 }

@@ -63,17 +63,38 @@ pub struct PlanSummary {
     pub path_length_m: f64,
     /// Interior-point iterations.
     pub iterations: usize,
-    /// Wall time of the whole plan call (initial guess included), s.
+    /// Wall time of the whole plan call (initial guess, warm start, every solve
+    /// and the clearance report), s. Kept under this name for compatibility: it is
+    /// `total_time_s`; the NLP solves alone are `solver_time_s`.
     pub solve_time_s: f64,
+    /// Wall time of the NLP solves alone (all safety rounds), s.
+    pub solver_time_s: f64,
+    /// Wall time of the whole plan call, s (= `solve_time_s`).
+    pub total_time_s: f64,
+    /// `continuous` (the margin certified over the whole motion) or `knots`.
+    pub safety: String,
+    /// Solves run (1 + the re-solves that added rows inside steps).
+    pub safety_rounds: usize,
     /// Final objective.
     pub objective: f64,
     /// Smallest exact distance of any robot part to any obstacle at the knots, m.
     pub min_clearance_knots_m: f64,
-    /// The same over the continuous trajectory, m.
+    /// The same over the continuous trajectory (sampled and refined), m.
     pub min_clearance_continuous_m: f64,
-    /// `min_clearance_continuous_m > 0`.
+    /// A proven lower bound of the smallest signed distance of any part to any
+    /// obstacle over the whole motion, m.
+    pub certified_clearance_m: f64,
+    /// `certified_clearance_m > 0` (decided by the certificate).
     pub collision_free: bool,
+    /// `certified_clearance_m ≥ margin − 1 mm`: the margin holds along the whole motion.
+    pub margin_certified: bool,
+    /// Largest violation of the position and velocity bounds between the knots, in
+    /// the bounds' units.
+    pub continuous_bound_violation: f64,
 }
+
+/// The tolerance (m) of `margin_certified`: certified clearance ≥ margin − this.
+pub const MARGIN_CERTIFIED_TOLERANCE: f64 = 1e-3;
 
 impl PlanSummary {
     /// The summary of a plan.
@@ -86,10 +107,18 @@ impl PlanSummary {
             path_length_m: plan.path_length_m,
             iterations: plan.stats.iterations,
             solve_time_s: plan.stats.total_time_s,
+            solver_time_s: plan.stats.solve_time_s,
+            total_time_s: plan.stats.total_time_s,
+            safety: plan.safety.as_str().to_string(),
+            safety_rounds: plan.stats.safety_rounds,
             objective: plan.objective,
             min_clearance_knots_m: plan.clearance.min_knots_m,
             min_clearance_continuous_m: plan.clearance.min_continuous_m,
+            certified_clearance_m: plan.clearance.certified_m,
             collision_free: plan.clearance.collision_free(),
+            margin_certified: plan.clearance.certified_m
+                >= plan.margin_m - MARGIN_CERTIFIED_TOLERANCE,
+            continuous_bound_violation: plan.feasibility.continuous_bound_violation,
         }
     }
 
@@ -112,6 +141,8 @@ pub struct ClearanceEntry {
     pub continuous_m: f64,
     /// When the continuous minimum occurs, s.
     pub time_s: f64,
+    /// Proven lower bound over the whole motion, m.
+    pub certified_m: f64,
 }
 
 /// `trajectory.json`: the keys of `docs/cli.md`, then the summary and the clearance
@@ -156,7 +187,9 @@ pub struct TrajectoryFile {
     pub min_clearance_knots_m: f64,
     /// Smallest continuous clearance, m.
     pub min_clearance_continuous_m: f64,
-    /// `min_clearance_continuous_m > 0`.
+    /// The certificate: a proven lower bound over the whole motion, m.
+    pub certified_clearance_m: f64,
+    /// `certified_clearance_m > 0`.
     pub collision_free: bool,
     /// Per (part, obstacle) clearances.
     pub clearance: Vec<ClearanceEntry>,
@@ -190,6 +223,7 @@ impl TrajectoryFile {
             solve_time_s: s.solve_time_s,
             min_clearance_knots_m: s.min_clearance_knots_m,
             min_clearance_continuous_m: s.min_clearance_continuous_m,
+            certified_clearance_m: s.certified_clearance_m,
             collision_free: s.collision_free,
             clearance: plan
                 .clearance
@@ -201,6 +235,7 @@ impl TrajectoryFile {
                     knots_m: p.knots_m,
                     continuous_m: p.continuous_m,
                     time_s: p.time_s,
+                    certified_m: p.certified_m,
                 })
                 .collect(),
             guess_position: plan.guess_positions.clone(),

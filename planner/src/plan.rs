@@ -6,11 +6,13 @@ use std::time::Instant;
 use polyfly_solver::{Settings, SolveStatus, Solver};
 use thiserror::Error;
 
-use crate::clearance::{clearance_report, ClearanceReport};
+use crate::clearance::{clearance_report_with, ClearanceReport};
 use crate::guess::{initial_guess, GuessError, GuessOptions, InitialGuess};
-use crate::nlp::{ActivationRule, DtChangeForm, NlpData, ObstacleData, PlanningNlp, RobotModel};
-use crate::scene::{Scene, VelocityInit};
-use crate::warm_start::{dual_warm_start, WarmStartReport};
+use crate::nlp::{
+    ActivationRule, DtChangeForm, InteriorSample, NlpData, ObstacleData, PlanningNlp, RobotModel,
+};
+use crate::scene::{Safety, Scene, VelocityInit};
+use crate::warm_start::{dual_warm_start, dual_warm_start_where, WarmStartReport};
 use polyfly_dynamics::{pose_map, zoh_step, GRAVITY};
 
 /// How to plan: the model, overrides of the scene's settings, and solver options.
@@ -46,6 +48,9 @@ pub struct PlanOptions {
     pub bound_last_knot: bool,
     /// Settings handed to the solver instead of [`PlanOptions::default_solver_settings`].
     pub solver_settings: Option<Settings>,
+    /// Overrides `planner.safety` (`--safety`): collision rows at the knots only,
+    /// or the margin certified over the whole motion.
+    pub safety: Option<Safety>,
 }
 
 impl Default for PlanOptions {
@@ -65,6 +70,7 @@ impl Default for PlanOptions {
             clearance_samples: 24,
             bound_last_knot: true,
             solver_settings: None,
+            safety: None,
         }
     }
 }
@@ -101,6 +107,22 @@ impl PlanOptions {
 
 /// The first barrier parameter of a warm-started solve.
 pub const WARM_MU_INIT: f64 = 0.05;
+
+/// Under continuous safety, how far (m) below the margin the certificate may
+/// fall before rows are added inside a step (and the plan counts as certified
+/// at `margin − CONTINUOUS_TOLERANCE`).
+pub const CONTINUOUS_TOLERANCE: f64 = 5e-4;
+
+/// After the knot-only solve, collision blocks are added at the closest point of
+/// every step that comes within this (m) of the margin, not only where it cuts.
+pub const PROTECT_BAND: f64 = 0.01;
+
+/// Under continuous safety, the most re-solves with added interior rows.
+pub const MAX_SAFETY_ROUNDS: usize = 6;
+
+/// Interior samples closer than this (fraction of a step) to an existing one of
+/// the same (step, part, obstacle) are not added again.
+const FRACTION_SPACING: f64 = 0.02;
 
 /// The status of a plan, as the command line reports it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -168,8 +190,13 @@ pub struct PlanStats {
     pub guess_time_s: f64,
     /// Wall time of the dual warm start, s.
     pub warm_start_time_s: f64,
-    /// Wall time of the interior-point solve, s.
+    /// Wall time of the interior-point solves (all rounds), s.
     pub solve_time_s: f64,
+    /// Solves run: 1, plus the re-solves with rows added inside steps under
+    /// continuous safety.
+    pub safety_rounds: usize,
+    /// Collision blocks inside steps in the final NLP.
+    pub interior_blocks: usize,
     /// Time of the solver spent in the NLP callbacks, s.
     pub function_eval_time_s: f64,
     /// Number of variables and rows of the NLP.
@@ -195,6 +222,10 @@ pub struct FeasibilityReport {
     pub goal_excess: f64,
     /// Largest violation of the `dt` change bound.
     pub dt_change_violation: f64,
+    /// Largest violation of the position and velocity bounds over the continuous
+    /// motion between the knots (exact extrema of the polynomials; the
+    /// acceleration is linear in a step, so its bound holds where the knots' does).
+    pub continuous_bound_violation: f64,
 }
 
 /// A planned trajectory and everything measured about it.
@@ -234,7 +265,11 @@ pub struct Plan {
     pub stats: PlanStats,
     /// The dual warm start (`None` with `cold_duals`).
     pub warm_start: Option<WarmStartReport>,
-    /// Exact clearance of every true robot part to every obstacle.
+    /// The safety the plan was made under (`planner.safety` or `--safety`).
+    pub safety: Safety,
+    /// The margin β the plan keeps, m.
+    pub margin_m: f64,
+    /// Exact clearance of every true robot part to every obstacle, and the certificate.
     pub clearance: ClearanceReport,
     /// Constraint checks of the trajectory.
     pub feasibility: FeasibilityReport,
@@ -298,6 +333,9 @@ fn effective_scene(scene: &Scene, opts: &PlanOptions) -> Result<Scene, PlanError
             });
         }
         s.planner.guess_weight = w;
+    }
+    if let Some(safety) = opts.safety {
+        s.planner.safety = safety;
     }
     if let Some(v) = opts.velocity_init {
         s.guess.velocity_init = v;
@@ -446,11 +484,17 @@ pub fn solve_prepared(
 
 /// As [`solve_prepared`], with `solve` as the NLP solver (the settings are those
 /// `solve_prepared` would use); see [`crate::backend`] for Ipopt.
+///
+/// Under [`Safety::Continuous`] the solve is repeated while the certificate of
+/// the clearance report is below `margin − CONTINUOUS_TOLERANCE` somewhere: each
+/// round adds a collision block at the lowest point of every such (step, part,
+/// obstacle) and re-solves from the previous solution (its multipliers carried
+/// over, Clarabel duals for the new blocks), at most [`MAX_SAFETY_ROUNDS`] times.
 pub fn solve_prepared_with<E>(
     prepared: PreparedNlp,
     opts: &PlanOptions,
     t0: Instant,
-    solve: impl FnOnce(PlanningNlp, Settings) -> Result<polyfly_solver::SolveResult, E>,
+    mut solve: impl FnMut(PlanningNlp, Settings) -> Result<polyfly_solver::SolveResult, E>,
 ) -> Result<Plan, E> {
     let PreparedNlp {
         scene,
@@ -459,30 +503,127 @@ pub fn solve_prepared_with<E>(
         warm_start,
         guess_time_s,
     } = prepared;
-    let warm_start_time_s = warm_start.as_ref().map_or(0.0, |w| w.time_s);
+    let mut warm_start_time_s = warm_start.as_ref().map_or(0.0, |w| w.time_s);
     let data = nlp.data().clone();
-    let layout = nlp.layout().clone();
-    let dims = polyfly_solver::NlpProblem::dims(&nlp);
+    let mut layout = nlp.layout().clone();
+    let mut dims = polyfly_solver::NlpProblem::dims(&nlp);
     let settings = opts
         .solver_settings
         .clone()
         .unwrap_or_else(|| opts.default_solver_settings());
+    let continuous = scene.planner.safety == Safety::Continuous;
+    let refine_to = if continuous {
+        data.margin - CONTINUOUS_TOLERANCE
+    } else {
+        f64::NEG_INFINITY
+    };
     let ts = Instant::now();
-    let result = solve(nlp, settings)?;
-    let solve_time_s = ts.elapsed().as_secs_f64();
-
+    let mut result = solve(nlp, settings.clone())?;
+    let mut iterations = result.iterations;
+    let mut eval_time = result.stats.function_eval_time;
+    let mut rounds = 1;
+    let mut interior: Vec<InteriorSample> = Vec::new();
+    let mut solve_time_s = ts.elapsed().as_secs_f64();
+    let (traj, clearance) = loop {
+        let traj = Trajectory::from_x(&layout, &result.x);
+        let clearance = clearance_report_with(
+            &scene,
+            &traj.positions,
+            &traj.velocities,
+            &traj.accelerations,
+            &traj.jerks,
+            &traj.dts,
+            opts.clearance_samples,
+            refine_to,
+            if !continuous {
+                f64::NEG_INFINITY
+            } else if rounds == 1 {
+                // First round: protect every close approach, not only the cuts.
+                data.margin + PROTECT_BAND
+            } else {
+                data.margin - CONTINUOUS_TOLERANCE
+            },
+        );
+        let certified = clearance.certified_m
+            >= data.margin - crate::output::MARGIN_CERTIFIED_TOLERANCE
+            && clearance.min_continuous_m >= data.margin - CONTINUOUS_TOLERANCE;
+        if !continuous
+            || (certified && rounds > 1)
+            || clearance.dips.is_empty()
+            || rounds > MAX_SAFETY_ROUNDS
+            || !result.status.is_success()
+        {
+            break (traj, clearance);
+        }
+        let before = interior.len();
+        let steps = data.knots;
+        for dip in &clearance.dips {
+            // The NLP's part that stands for the true part (one box for PolySingle).
+            let part = dip.part.min(data.parts.len() - 1);
+            // The closest point, and (after the first round, where the cut moved
+            // despite the rows) the quarter points of the step and its neighbours,
+            // so that the next solve cannot push the cut one step along.
+            let mut wanted = vec![(dip.step, dip.fraction)];
+            if rounds > 1 {
+                for k in dip.step.saturating_sub(1)..(dip.step + 2).min(steps) {
+                    wanted.extend([0.25, 0.5, 0.75].map(|s| (k, s)));
+                }
+            }
+            for (step, fraction) in wanted {
+                let taken = interior.iter().any(|s| {
+                    s.step == step
+                        && s.part == part
+                        && s.obstacle == dip.obstacle
+                        && (s.fraction - fraction).abs() < FRACTION_SPACING
+                });
+                if !taken {
+                    interior.push(InteriorSample {
+                        step,
+                        obstacle: dip.obstacle,
+                        part,
+                        fraction,
+                    });
+                }
+            }
+        }
+        if std::env::var_os("POLYFLY_DEBUG_SAFETY").is_some() {
+            eprintln!(
+                "round {rounds}: T {:.4} certified {:.4} sampled {:.4} dips {} -> interior {} ({:?})",
+                traj.dts.iter().sum::<f64>(),
+                clearance.certified_m,
+                clearance.min_continuous_m,
+                clearance.dips.len(),
+                interior.len(),
+                &clearance.dips[..clearance.dips.len().min(4)]
+            );
+        }
+        if interior.len() == before {
+            break (traj, clearance);
+        }
+        // Re-pose and re-solve from the previous solution.
+        let tw = Instant::now();
+        let mut next = PlanningNlp::with_interior(data.clone(), &interior);
+        let (x0, multipliers) = carry_over(&layout, next.layout(), &result);
+        let mut x0 = x0;
+        let new_blocks =
+            |b: &crate::nlp::CollisionBlock| !layout.blocks.iter().any(|o| same_block(o, b));
+        dual_warm_start_where(&next, &mut x0, new_blocks);
+        next.set_initial_point(x0);
+        next.set_initial_multipliers(Some(multipliers));
+        warm_start_time_s += tw.elapsed().as_secs_f64();
+        layout = next.layout().clone();
+        dims = polyfly_solver::NlpProblem::dims(&next);
+        let ts = Instant::now();
+        let mut resolve_settings = settings.clone();
+        resolve_settings.mu_init = RESOLVE_MU_INIT;
+        result = solve(next, resolve_settings)?;
+        solve_time_s += ts.elapsed().as_secs_f64();
+        iterations += result.iterations;
+        eval_time += result.stats.function_eval_time;
+        rounds += 1;
+    };
     let x = result.x.clone();
-    let traj = Trajectory::from_x(&layout, &x);
     let feasibility = traj.feasibility(&data);
-    let clearance = clearance_report(
-        &scene,
-        &traj.positions,
-        &traj.velocities,
-        &traj.accelerations,
-        &traj.jerks,
-        &traj.dts,
-        opts.clearance_samples,
-    );
     let total_time_s = t0.elapsed().as_secs_f64();
     Ok(Plan {
         scene: scene.name.clone(),
@@ -510,18 +651,22 @@ pub fn solve_prepared_with<E>(
         objective: result.objective,
         stats: PlanStats {
             solver_status: result.status,
-            iterations: result.iterations,
+            iterations,
             total_time_s,
             guess_time_s,
             warm_start_time_s,
             solve_time_s,
-            function_eval_time_s: result.stats.function_eval_time.as_secs_f64(),
+            safety_rounds: rounds,
+            interior_blocks: interior.len(),
+            function_eval_time_s: eval_time.as_secs_f64(),
             n_variables: dims.n,
             n_constraints: dims.m,
             constraint_violation: result.constraint_violation,
             dual_infeasibility: result.dual_infeasibility,
         },
         warm_start,
+        safety: scene.planner.safety,
+        margin_m: data.margin,
         clearance,
         feasibility,
         guess_positions: guess.positions.clone(),
@@ -529,6 +674,70 @@ pub fn solve_prepared_with<E>(
         lambda: result.lambda,
         history: result.history,
     })
+}
+
+/// The first barrier parameter of a re-solve from a solution (continuous safety).
+pub const RESOLVE_MU_INIT: f64 = 1e-3;
+
+/// Whether two blocks are the same (time, obstacle, part).
+fn same_block(a: &crate::nlp::CollisionBlock, b: &crate::nlp::CollisionBlock) -> bool {
+    a.knot == b.knot && a.fraction == b.fraction && a.obstacle == b.obstacle && a.part == b.part
+}
+
+/// The previous solution in the new layout: the states, jerks, steps and the
+/// multipliers of the blocks both layouts have are copied; new blocks start at
+/// zero (the caller fills their `λ` from Clarabel), and so do their row and bound
+/// multipliers.
+fn carry_over(
+    old: &crate::nlp::Layout,
+    new: &crate::nlp::Layout,
+    result: &polyfly_solver::SolveResult,
+) -> (Vec<f64>, polyfly_solver::InitialMultipliers) {
+    let mut x = vec![0.0; new.n];
+    let mut z_l = vec![0.0; new.n];
+    let mut z_u = vec![0.0; new.n];
+    let mut lambda = vec![0.0; new.m()];
+    let mut copy_var = |from: usize, to: usize| {
+        x[to] = result.x[from];
+        z_l[to] = result.z_l[from];
+        z_u[to] = result.z_u[from];
+    };
+    for k in 0..=old.steps {
+        let width = if k < old.steps { 13 } else { 9 };
+        for j in 0..width {
+            copy_var(old.knot_start[k] + j, new.knot_start[k] + j);
+        }
+    }
+    // Rows before the first block of each kind keep their order within a step:
+    // map them by kind.
+    let mut old_rows = std::collections::HashMap::new();
+    for (r, kind) in old.rows.iter().enumerate() {
+        if !matches!(
+            kind,
+            crate::nlp::RowKind::Dist(_)
+                | crate::nlp::RowKind::Rot(..)
+                | crate::nlp::RowKind::Norm(_)
+        ) {
+            old_rows.insert(*kind, r);
+        }
+    }
+    for (r, kind) in new.rows.iter().enumerate() {
+        if let Some(&o) = old_rows.get(kind) {
+            lambda[r] = result.lambda[o];
+        }
+    }
+    for nb in &new.blocks {
+        if let Some(ob) = old.blocks.iter().find(|ob| same_block(ob, nb)) {
+            let len = nb.lam_b - nb.lam_o + 6;
+            for j in 0..len {
+                copy_var(ob.lam_o + j, nb.lam_o + j);
+            }
+            for r in 0..5 {
+                lambda[nb.row + r] = result.lambda[ob.row + r];
+            }
+        }
+    }
+    (x, polyfly_solver::InitialMultipliers { lambda, z_l, z_u })
 }
 
 /// The trajectory read out of an NLP vector.
@@ -656,7 +865,46 @@ impl Trajectory {
             start_error: start,
             goal_excess: goal.max(0.0),
             dt_change_violation: dtc,
+            continuous_bound_violation: self.continuous_bound_violation(d),
         }
+    }
+
+    /// The largest violation of the position and velocity bounds inside the steps,
+    /// at the exact extrema of the polynomials: `v(τ)` is extremal where
+    /// `a + uτ = 0`, `p(τ)` where `v(τ) = 0` (roots of `v + aτ + uτ²/2`).
+    fn continuous_bound_violation(&self, d: &NlpData) -> f64 {
+        let over = |v: f64, lo: f64, hi: f64| (lo - v).max(v - hi).max(0.0);
+        let mut worst: f64 = 0.0;
+        for (k, &h) in self.dts.iter().enumerate() {
+            let (p, v, a, u) = (
+                self.positions[k],
+                self.velocities[k],
+                self.accelerations[k],
+                self.jerks[k],
+            );
+            let start = [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]];
+            for j in 0..3 {
+                let mut times = Vec::with_capacity(3);
+                if u[j] != 0.0 {
+                    times.push(-a[j] / u[j]);
+                    let disc = a[j] * a[j] - 2.0 * u[j] * v[j];
+                    if disc >= 0.0 {
+                        let r = disc.sqrt();
+                        times.push((-a[j] + r) / u[j]);
+                        times.push((-a[j] - r) / u[j]);
+                    }
+                } else if a[j] != 0.0 {
+                    times.push(-v[j] / a[j]);
+                }
+                for tau in times.into_iter().filter(|t| *t > 0.0 && *t < h) {
+                    let s = zoh_step(&start, &u, tau);
+                    worst = worst
+                        .max(over(s[j], d.position_min[j], d.position_max[j]))
+                        .max(over(s[3 + j], -d.velocity_max[j], d.velocity_max[j]));
+                }
+            }
+        }
+        worst
     }
 }
 

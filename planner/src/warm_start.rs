@@ -14,7 +14,7 @@ use std::time::Instant;
 use polyfly_geometry::{body_box, obca_dual_multipliers, Polytope, RigidTransform};
 use rayon::prelude::*;
 
-use crate::nlp::PlanningNlp;
+use crate::nlp::{CollisionBlock, PlanningNlp};
 
 /// Added to every multiplier so that it starts strictly inside `λ ≥ 0`.
 pub const MULTIPLIER_FLOOR: f64 = 1e-4;
@@ -44,6 +44,16 @@ pub struct WarmStartReport {
 /// Fills the OBCA multipliers of `x0` (in the NLP's layout) from the SOCP at the
 /// poses that `x0`'s positions and accelerations imply.
 pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
+    dual_warm_start_where(nlp, x0, |_| true)
+}
+
+/// [`dual_warm_start`] for the blocks that `select` picks (the others keep their
+/// multipliers in `x0`).
+pub fn dual_warm_start_where(
+    nlp: &PlanningNlp,
+    x0: &mut [f64],
+    select: impl Fn(&CollisionBlock) -> bool + Sync,
+) -> WarmStartReport {
     let t0 = Instant::now();
     let data = nlp.data();
     let layout = nlp.layout();
@@ -63,12 +73,13 @@ pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
         .blocks
         .par_iter()
         .map(|b| {
+            if !select(b) {
+                return None;
+            }
             let obstacle = obstacles[b.obstacle].as_ref()?;
             let body = bodies[b.part].as_ref()?;
             let part = &data.parts[b.part];
-            let i = layout.x(b.knot, 0);
-            let p = [x_ro[i], x_ro[i + 1], x_ro[i + 2]];
-            let a = [x_ro[i + 6], x_ro[i + 7], x_ro[i + 8]];
+            let (p, a) = nlp.block_payload(x_ro, b);
             let exact = part.pose_exact(&p, &a, g);
             let pose = RigidTransform::new(exact.rotation, exact.translation).ok()?;
             let duals = obca_dual_multipliers(body, obstacle, &pose).ok()?;
@@ -78,7 +89,12 @@ pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
     let mut failed = 0;
     let mut below = 0;
     let mut min_distance = f64::INFINITY;
+    let mut selected = 0;
     for (b, res) in layout.blocks.iter().zip(results) {
+        if !select(b) {
+            continue;
+        }
+        selected += 1;
         let Some((lo, lb, bound)) = res else {
             failed += 1;
             continue;
@@ -95,7 +111,7 @@ pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
         }
     }
     WarmStartReport {
-        blocks: layout.blocks.len(),
+        blocks: selected,
         failed,
         below_margin: below,
         min_distance,

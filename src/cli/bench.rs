@@ -218,6 +218,7 @@ fn options_of(args: &BenchArgs, model: ModelArg, variant: &Variant, trial: usize
         guess_weight: args.guess.guess_weight,
         velocity_init: args.guess.velocity_init(),
         cold_duals: args.guess.cold_duals,
+        safety: args.guess.safety(),
         ..PlanOptions::default()
     };
     for s in &variant.settings {

@@ -161,9 +161,32 @@ struct GuessArgs {
     /// Start the OBCA multipliers at 0, as the authors' code (no Clarabel warm start).
     #[arg(long)]
     cold_duals: bool,
+    /// Where the margin must hold (overrides planner.safety; default: the scene's,
+    /// `continuous` unless it says otherwise).
+    #[arg(long, value_enum, value_name = "WHERE")]
+    safety: Option<SafetyArg>,
+}
+
+/// Where the planner keeps the margin (see docs/scene-format.md, `planner.safety`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum SafetyArg {
+    /// Over the whole motion, proven by the clearance certificate (rows are added
+    /// inside the steps where it falls short).
+    Continuous,
+    /// At the knots only, as in the paper.
+    Knots,
 }
 
 impl GuessArgs {
+    /// The planner's safety of `--safety` (`None`: the scene's own).
+    fn safety(&self) -> Option<polyfly_planner::scene::Safety> {
+        use polyfly_planner::scene::Safety;
+        self.safety.map(|s| match s {
+            SafetyArg::Continuous => Safety::Continuous,
+            SafetyArg::Knots => Safety::Knots,
+        })
+    }
+
     /// The planner's velocity initialisation of `--no-velocity-init` / `--velocity-init`
     /// (`None`: the scene's own rule).
     fn velocity_init(&self) -> Option<polyfly_planner::scene::VelocityInit> {

@@ -40,6 +40,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         guess_weight: args.guess.guess_weight,
         velocity_init: args.guess.velocity_init(),
         cold_duals: args.guess.cold_duals,
+        safety: args.guess.safety(),
         print_level: if args.verbose && !args.json {
             VERBOSE_PRINT_LEVEL
         } else {
@@ -165,17 +166,35 @@ fn print_summary(
         .iter()
         .min_by(|a, b| a.continuous_m.total_cmp(&b.continuous_m));
     say!(
-        "  clearance     knots {:.4} m, continuous {:.4} m{}: {}",
+        "  clearance     knots {:.4} m, continuous {:.4} m{}, certified {:.4} m: {}",
         c.min_knots_m,
         c.min_continuous_m,
         closest
             .map(|q| format!(" ({} to `{}` at t = {:.3} s)", q.part, q.obstacle, q.time_s))
             .unwrap_or_default(),
-        if c.collision_free() {
-            "collision-free"
+        c.certified_m,
+        if !c.collision_free() {
+            "COLLIDES between or at the knots".to_string()
+        } else if c.certified_m >= p.margin_m - polyfly_planner::output::MARGIN_CERTIFIED_TOLERANCE
+        {
+            format!(
+                "collision-free, margin {:.3} m certified along the whole motion",
+                p.margin_m
+            )
         } else {
-            "COLLIDES between or at the knots"
+            format!(
+                "collision-free, but below the margin {:.3} m between knots",
+                p.margin_m
+            )
         }
+    );
+    say!(
+        "  safety        {} ({} solve{}, {} collision blocks inside steps); bounds between knots exceeded by {:.1e}",
+        p.safety.as_str(),
+        p.stats.safety_rounds,
+        if p.stats.safety_rounds == 1 { "" } else { "s" },
+        p.stats.interior_blocks,
+        p.feasibility.continuous_bound_violation
     );
     let f = &p.feasibility;
     say!(

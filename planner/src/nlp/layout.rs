@@ -42,7 +42,7 @@ pub struct CollisionBlock {
 }
 
 /// What one constraint row is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum RowKind {
     /// `X[j,0] = start_j` (9 rows; the redundant `a_xy,0` duplicates are not added).
     Start(usize),

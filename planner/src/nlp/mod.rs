@@ -243,6 +243,17 @@ impl PlanningNlp {
         std::array::from_fn(|j| x[i + j])
     }
 
+    /// The payload position and acceleration at the time of block `b` in `x`
+    /// (the knot state, or the exact ZOH state `τ = s·dt_k` into step `k`).
+    pub fn block_payload(&self, x: &[f64], b: &CollisionBlock) -> ([f64; 3], [f64; 3]) {
+        let mut s = self.state(x, b.knot);
+        if b.fraction != 0.0 {
+            let h = x[self.layout.dt(b.knot)] * b.fraction;
+            s = zoh_step(&s, &self.jerk(x, b.knot), h);
+        }
+        ([s[0], s[1], s[2]], [s[6], s[7], s[8]])
+    }
+
     /// Recomputes the pose jets whose inputs changed.
     fn update_poses(&mut self, x: &[f64]) {
         let g = self.data.gravity;

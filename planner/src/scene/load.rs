@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use super::raw::{RawObstacle, RawScene, ScalarOrVector};
 use super::{
-    Goal, GuessMethod, GuessSettings, Limits, Obstacle, PlannerSettings, Robot, Scene, SceneError,
-    Vec3, VelocityInit, SCENE_FORMAT,
+    Goal, GuessMethod, GuessSettings, Limits, Obstacle, PlannerSettings, Robot, Safety, Scene,
+    SceneError, Vec3, VelocityInit, SCENE_FORMAT,
 };
 
 /// The syntax of a scene text.
@@ -483,6 +483,15 @@ impl Checker<'_> {
             margin: opt("planner.margin", p.margin, d.margin, false)?,
             dt_min: opt("planner.dt_min", p.dt_min, d.dt_min, true)?,
             dt_max: opt("planner.dt_max", p.dt_max, d.dt_max, true)?,
+            safety: match p.safety.as_deref() {
+                None => d.safety,
+                Some(v) => Safety::parse(v).ok_or_else(|| {
+                    self.invalid(
+                        "planner.safety",
+                        format!("must be \"continuous\" or \"knots\", got \"{v}\""),
+                    )
+                })?,
+            },
         };
         if planner.dt_min >= planner.dt_max {
             return Err(self.invalid(

@@ -109,6 +109,38 @@ pub struct PlannerSettings {
     pub dt_min: f64,
     /// Upper bound on every dt_k, s. Default 0.2.
     pub dt_max: f64,
+    /// Where the margin must hold (`safety`). Default [`Safety::Continuous`].
+    pub safety: Safety,
+}
+
+/// Where the planner keeps the margin (`[planner] safety`, `--safety`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Safety {
+    /// Over the whole motion, proven by the clearance certificate: collision rows
+    /// are added inside the steps where it falls short (`"continuous"`, the default).
+    #[default]
+    Continuous,
+    /// At the knots only, as in the paper (`"knots"`).
+    Knots,
+}
+
+impl Safety {
+    /// The scene and command-line spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Safety::Continuous => "continuous",
+            Safety::Knots => "knots",
+        }
+    }
+
+    /// Parses `"continuous"` or `"knots"`.
+    pub fn parse(s: &str) -> Option<Safety> {
+        match s {
+            "continuous" => Some(Safety::Continuous),
+            "knots" => Some(Safety::Knots),
+            _ => None,
+        }
+    }
 }
 
 /// How the initial guess is built (`[planner.guess]`).
@@ -204,6 +236,7 @@ impl Default for PlannerSettings {
             margin: 0.1,
             dt_min: 0.01,
             dt_max: 0.2,
+            safety: Safety::Continuous,
         }
     }
 }

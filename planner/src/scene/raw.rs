@@ -73,6 +73,7 @@ pub(crate) struct RawPlanner {
     pub margin: Option<f64>,
     pub dt_min: Option<f64>,
     pub dt_max: Option<f64>,
+    pub safety: Option<String>,
     pub guess: Option<RawGuess>,
 }
 
