@@ -512,11 +512,6 @@ pub fn solve_prepared_with<E>(
         .clone()
         .unwrap_or_else(|| opts.default_solver_settings());
     let continuous = scene.planner.safety == Safety::Continuous;
-    let refine_to = if continuous {
-        data.margin - CONTINUOUS_TOLERANCE
-    } else {
-        f64::NEG_INFINITY
-    };
     let ts = Instant::now();
     let mut result = solve(nlp, settings.clone())?;
     let mut iterations = result.iterations;
@@ -524,9 +519,8 @@ pub fn solve_prepared_with<E>(
     let mut rounds = 1;
     let mut interior: Vec<InteriorSample> = Vec::new();
     let mut solve_time_s = ts.elapsed().as_secs_f64();
-    let (traj, clearance) = loop {
-        let traj = Trajectory::from_x(&layout, &result.x);
-        let clearance = clearance_report_with(
+    let report = |traj: &Trajectory, refine_to: f64, list_below: f64| {
+        clearance_report_with(
             &scene,
             &traj.positions,
             &traj.velocities,
@@ -535,24 +529,24 @@ pub fn solve_prepared_with<E>(
             &traj.dts,
             opts.clearance_samples,
             refine_to,
-            if !continuous {
-                f64::NEG_INFINITY
-            } else if rounds == 1 {
-                // First round: protect every close approach, not only the cuts.
-                data.margin + PROTECT_BAND
-            } else {
-                data.margin - CONTINUOUS_TOLERANCE
-            },
-        );
-        let certified = clearance.certified_m
-            >= data.margin - crate::output::MARGIN_CERTIFIED_TOLERANCE
-            && clearance.min_continuous_m >= data.margin - CONTINUOUS_TOLERANCE;
-        if !continuous
-            || (certified && rounds > 1)
-            || clearance.dips.is_empty()
-            || rounds > MAX_SAFETY_ROUNDS
-            || !result.status.is_success()
-        {
+            list_below,
+        )
+    };
+    let floor = data.margin - CONTINUOUS_TOLERANCE;
+    let (traj, clearance) = loop {
+        let traj = Trajectory::from_x(&layout, &result.x);
+        if !continuous {
+            let clearance = report(&traj, f64::NEG_INFINITY, f64::NEG_INFINITY);
+            break (traj, clearance);
+        }
+        // A cheap pass finds the close approaches (first round) or the cuts; the
+        // tight certificate is computed only when the cheap pass finds none.
+        let list_below = if rounds == 1 { data.margin + PROTECT_BAND } else { floor };
+        let mut clearance = report(&traj, f64::NEG_INFINITY, list_below);
+        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS || !result.status.is_success() {
+            clearance = report(&traj, floor, floor);
+        }
+        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS || !result.status.is_success() {
             break (traj, clearance);
         }
         let before = interior.len();
@@ -560,13 +554,17 @@ pub fn solve_prepared_with<E>(
         for dip in &clearance.dips {
             // The NLP's part that stands for the true part (one box for PolySingle).
             let part = dip.part.min(data.parts.len() - 1);
-            // The closest point, and (after the first round, where the cut moved
-            // despite the rows) the quarter points of the step and its neighbours,
-            // so that the next solve cannot push the cut one step along.
+            // The closest point and the quarter points of the step, and after the
+            // first round (where a cut appeared despite the rows) those of the
+            // neighbouring steps too, so that the next solve cannot push the cut
+            // one step along.
             let mut wanted = vec![(dip.step, dip.fraction)];
+            wanted.extend([0.25, 0.5, 0.75].map(|s| (dip.step, s)));
             if rounds > 1 {
-                for k in dip.step.saturating_sub(1)..(dip.step + 2).min(steps) {
-                    wanted.extend([0.25, 0.5, 0.75].map(|s| (k, s)));
+                for k in [dip.step.wrapping_sub(1), dip.step + 1] {
+                    if k < steps {
+                        wanted.extend([0.25, 0.5, 0.75].map(|s| (k, s)));
+                    }
                 }
             }
             for (step, fraction) in wanted {

@@ -42,6 +42,11 @@ use polyfly_geometry::{BlockVar, BoxObcaBlock, PoseJet};
 use polyfly_solver::{EvalError, InitialMultipliers, NlpDims, NlpProblem, SparsityPattern};
 use pose::INTERIOR_THETA;
 
+/// How much more than the margin (m) the collision rows inside a step ask for:
+/// the motion between two of them then stays above the margin less the
+/// continuous-safety tolerance, so that constraint generation ends in few rounds.
+pub const INTERIOR_LIFT: f64 = 2e-3;
+
 /// The planning NLP: data, layout, starting point and the pose-jet caches.
 #[derive(Clone, Debug)]
 pub struct PlanningNlp {
@@ -581,6 +586,9 @@ impl NlpProblem for PlanningNlp {
                     DtChangeForm::Squared => (f64::NEG_INFINITY, d.dt_max_change.powi(2)),
                     DtChangeForm::Linear => (-d.dt_max_change, d.dt_max_change),
                 },
+                RowKind::Dist(i) if l.blocks[i].fraction != 0.0 => {
+                    (d.margin + INTERIOR_LIFT, f64::INFINITY)
+                }
                 RowKind::Dist(_) => (d.margin, f64::INFINITY),
                 RowKind::Norm(_) => (f64::NEG_INFINITY, 1.0),
                 _ => (0.0, 0.0),
