@@ -30,7 +30,8 @@ pub mod status;
 pub use ipm::{LinearSolverFactory, Solver};
 pub use log::{IterationRecord, Observer, OutputSink, StepTag};
 pub use settings::{
-    AdaptiveMuGlobalization, MuOracle, MuStrategy, NlpScalingMethod, Settings, SettingsError,
+    AdaptiveMuGlobalization, LinearSolver, MuOracle, MuStrategy, NlpScalingMethod, OptionInfo,
+    OptionRange, OptionValue, Settings, SettingsError,
 };
 pub use solution::{SolveResult, SolveStats};
 pub use status::{SetupError, SolveStatus};

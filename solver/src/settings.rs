@@ -3,7 +3,12 @@
 //! Build from [`Settings::default`] (Ipopt's defaults) and mutate fields, or set
 //! options by name with [`Settings::set_option`] (what the AMPL driver does). The
 //! values are checked by [`Settings::validate`], which [`crate::Solver::new`] calls.
+//!
+//! Every option is declared once, in the `settings_table!` below (name, type,
+//! default, range, doc, reference); the struct, `Default`, `set_option`,
+//! `option_value` and the range checks are generated from it.
 
+use crate::linalg::{DenseLdl, FactorKind, FaerLdl, FaerLdlOptions, KktSolver};
 use thiserror::Error;
 
 /// How the barrier parameter μ is updated.
@@ -76,719 +81,648 @@ pub enum SettingsError {
     },
 }
 
-/// All solver options. `Default` gives Ipopt's defaults (Ipopt 3.14).
-#[derive(Clone, Debug, PartialEq)]
-#[non_exhaustive]
-pub struct Settings {
+/// Which backend factors the KKT matrix (`linear_solver`; Ipopt's option of the
+/// same name picks MA27, MUMPS, ...: these are the backends of [`crate::linalg`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinearSolver {
+    /// Sparse LDLᵀ on faer's AMD order with this crate's cached-pattern up-looking
+    /// kernel ([`FactorKind::Cached`]); the fastest on the project's OCP-shaped KKT
+    /// matrices (the default).
+    CachedLdl,
+    /// faer's sparse LDLᵀ, simplicial or supernodal by faer's rule ([`FactorKind::Auto`]).
+    FaerAuto,
+    /// faer's simplicial sparse LDLᵀ ([`FactorKind::Simplicial`]).
+    FaerSimplicial,
+    /// faer's supernodal sparse LDLᵀ ([`FactorKind::Supernodal`]).
+    FaerSupernodal,
+    /// The dense reference LDLᵀ ([`DenseLdl`], eigenvalue-exact inertia); for tiny
+    /// problems and tests only (O(n³) per factorization).
+    Dense,
+}
+
+impl LinearSolver {
+    /// A new, not yet analyzed instance of the backend.
+    pub fn build(self) -> Box<dyn KktSolver> {
+        let faer = |kind| {
+            Box::new(FaerLdl::new(FaerLdlOptions {
+                kind,
+                ..FaerLdlOptions::default()
+            })) as Box<dyn KktSolver>
+        };
+        match self {
+            LinearSolver::CachedLdl => faer(FactorKind::Cached),
+            LinearSolver::FaerAuto => faer(FactorKind::Auto),
+            LinearSolver::FaerSimplicial => faer(FactorKind::Simplicial),
+            LinearSolver::FaerSupernodal => faer(FactorKind::Supernodal),
+            LinearSolver::Dense => Box::new(DenseLdl::default()),
+        }
+    }
+
+    /// The backend as the solver banner names it.
+    pub fn description(self) -> &'static str {
+        match self {
+            LinearSolver::CachedLdl => {
+                "sparse LDL^T (faer AMD order, cached-pattern up-looking kernel)"
+            }
+            LinearSolver::FaerAuto => {
+                "sparse LDL^T (faer, simplicial or supernodal by faer's rule)"
+            }
+            LinearSolver::FaerSimplicial => "sparse LDL^T (faer, simplicial kernel)",
+            LinearSolver::FaerSupernodal => "sparse LDL^T (faer, supernodal kernel)",
+            LinearSolver::Dense => "dense LDL^T (reference, eigenvalue inertia)",
+        }
+    }
+}
+
+/// A type that an option can have: parsed from the text of an options file or the
+/// AMPL driver, formatted back, and (for numbers) checked against a [`OptionRange`].
+pub trait OptionValue: Sized + Copy {
+    /// What the text must be ("a real number", or the allowed names of an enum).
+    const KIND: &'static str;
+    /// Parses `text`; the error names the option `name`.
+    fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError>;
+    /// The value as text that [`OptionValue::parse_option`] reads back unchanged.
+    fn format_option(&self) -> String;
+    /// The value as a real number for the range check (`None`: no numeric range).
+    fn as_real(&self) -> Option<f64> {
+        None
+    }
+}
+
+fn bad_value(name: &str, text: &str, expected: &str) -> SettingsError {
+    SettingsError::BadValue {
+        name: name.into(),
+        value: text.into(),
+        expected: expected.into(),
+    }
+}
+
+impl OptionValue for f64 {
+    const KIND: &'static str = "a real number";
+    fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError> {
+        text.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| !x.is_nan())
+            .ok_or_else(|| bad_value(name, text, Self::KIND))
+    }
+    fn format_option(&self) -> String {
+        format!("{self:e}")
+    }
+    fn as_real(&self) -> Option<f64> {
+        Some(*self)
+    }
+}
+
+impl OptionValue for usize {
+    const KIND: &'static str = "a non-negative integer";
+    fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError> {
+        let t = text.trim();
+        if let Ok(i) = t.parse::<usize>() {
+            return Ok(i);
+        }
+        // AMPL drivers sometimes pass integers as reals ("3000.0" or "1e3").
+        match t.parse::<f64>() {
+            Ok(x) if x >= 0.0 && x.fract() == 0.0 && x <= usize::MAX as f64 => Ok(x as usize),
+            _ => Err(bad_value(name, text, Self::KIND)),
+        }
+    }
+    fn format_option(&self) -> String {
+        self.to_string()
+    }
+    fn as_real(&self) -> Option<f64> {
+        Some(*self as f64)
+    }
+}
+
+impl OptionValue for u8 {
+    const KIND: &'static str = "an integer from 0 to 255";
+    fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError> {
+        let v = usize::parse_option(name, text).map_err(|_| bad_value(name, text, Self::KIND))?;
+        u8::try_from(v).map_err(|_| bad_value(name, text, Self::KIND))
+    }
+    fn format_option(&self) -> String {
+        self.to_string()
+    }
+    fn as_real(&self) -> Option<f64> {
+        Some(f64::from(*self))
+    }
+}
+
+impl OptionValue for bool {
+    const KIND: &'static str = "yes or no";
+    fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "yes" | "true" | "1" | "on" => Ok(true),
+            "no" | "false" | "0" | "off" => Ok(false),
+            _ => Err(bad_value(name, text, Self::KIND)),
+        }
+    }
+    fn format_option(&self) -> String {
+        if *self { "yes" } else { "no" }.to_string()
+    }
+}
+
+/// Implements [`OptionValue`] for an enum from its value names (case-insensitive).
+macro_rules! enum_option {
+    ($ty:ident, $kind:literal, { $($text:literal => $variant:ident),+ $(,)? }) => {
+        impl OptionValue for $ty {
+            const KIND: &'static str = $kind;
+            fn parse_option(name: &str, text: &str) -> Result<Self, SettingsError> {
+                match text.trim().to_ascii_lowercase().as_str() {
+                    $($text => Ok($ty::$variant),)+
+                    _ => Err(bad_value(name, text, Self::KIND)),
+                }
+            }
+            fn format_option(&self) -> String {
+                match self {
+                    $($ty::$variant => $text,)+
+                }
+                .to_string()
+            }
+        }
+    };
+}
+
+enum_option!(MuStrategy, "monotone or adaptive", {
+    "monotone" => Monotone,
+    "adaptive" => Adaptive,
+});
+enum_option!(MuOracle, "probing or loqo (quality-function is not implemented)", {
+    "probing" => Probing,
+    "loqo" => Loqo,
+});
+enum_option!(AdaptiveMuGlobalization, "obj-constr-filter, kkt-error or never-monotone-mode", {
+    "obj-constr-filter" => ObjConstrFilter,
+    "kkt-error" => KktError,
+    "never-monotone-mode" => NeverMonotoneMode,
+});
+enum_option!(NlpScalingMethod, "gradient-based or none", {
+    "gradient-based" => GradientBased,
+    "none" => None,
+});
+enum_option!(LinearSolver, "cached-ldl, faer-auto, faer-simplicial, faer-supernodal or dense", {
+    "cached-ldl" => CachedLdl,
+    "faer-auto" => FaerAuto,
+    "faer-simplicial" => FaerSimplicial,
+    "faer-supernodal" => FaerSupernodal,
+    "dense" => Dense,
+});
+
+/// The valid values of a numeric option.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OptionRange {
+    /// Every value of the type.
+    Any,
+    /// `v > 0`.
+    Positive,
+    /// `v ≥ 0`.
+    NonNegative,
+    /// `0 < v < 1`.
+    Open01,
+    /// `lo < v ≤ hi`.
+    LeftOpen(f64, f64),
+    /// `v > lo`.
+    Above(f64),
+    /// `v ≥ lo`.
+    AtLeast(f64),
+    /// `lo ≤ v ≤ hi`.
+    Closed(f64, f64),
+    /// Finite and not zero.
+    NonZeroFinite,
+}
+
+impl OptionRange {
+    /// Whether `v` is in the range (NaN is in no range but [`OptionRange::Any`]).
+    pub fn contains(self, v: f64) -> bool {
+        match self {
+            OptionRange::Any => true,
+            OptionRange::Positive => v > 0.0,
+            OptionRange::NonNegative => v >= 0.0,
+            OptionRange::Open01 => v > 0.0 && v < 1.0,
+            OptionRange::LeftOpen(lo, hi) => v > lo && v <= hi,
+            OptionRange::Above(lo) => v > lo,
+            OptionRange::AtLeast(lo) => v >= lo,
+            OptionRange::Closed(lo, hi) => v >= lo && v <= hi,
+            OptionRange::NonZeroFinite => v != 0.0 && v.is_finite(),
+        }
+    }
+
+    /// What the range requires, as in "must be > 0".
+    pub fn requirement(self) -> String {
+        match self {
+            OptionRange::Any => "any value".into(),
+            OptionRange::Positive => "must be > 0".into(),
+            OptionRange::NonNegative => "must be >= 0".into(),
+            OptionRange::Open01 => "must be in (0, 1)".into(),
+            OptionRange::LeftOpen(lo, hi) => format!("must be in ({lo}, {hi}]"),
+            OptionRange::Above(lo) => format!("must be > {lo}"),
+            OptionRange::AtLeast(lo) => format!("must be >= {lo}"),
+            OptionRange::Closed(lo, hi) => format!("must be in [{lo}, {hi}]"),
+            OptionRange::NonZeroFinite => "must be finite and non-zero".into(),
+        }
+    }
+
+    /// Checks `value` of option `name`; the error names the option.
+    pub fn check<T: OptionValue>(self, name: &str, value: &T) -> Result<(), SettingsError> {
+        match value.as_real() {
+            Some(v) if !self.contains(v) => Err(SettingsError::OutOfRange {
+                name: name.into(),
+                value: value.format_option(),
+                reason: self.requirement(),
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The declaration of one option, as written once in the settings table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OptionInfo {
+    /// The option name (Ipopt's where the meaning is the same) = the field name.
+    pub name: &'static str,
+    /// The type of value, or the allowed names of an enum option.
+    pub kind: &'static str,
+    /// The default, as written in the table.
+    pub default: &'static str,
+    /// The valid values of a numeric option.
+    pub range: OptionRange,
+    /// What the option does.
+    pub doc: &'static str,
+    /// Where it comes from: Wächter & Biegler (2006) or Ipopt's documentation.
+    pub reference: &'static str,
+}
+
+/// Declares every option once: `doc; name: type = default, range, "reference";`.
+/// Generates the [`Settings`] struct, its `Default`, [`Settings::OPTIONS`],
+/// [`Settings::set_option`], [`Settings::option_value`] and the per-option range
+/// checks of [`Settings::validate`].
+macro_rules! settings_table {
+    ($(
+        $(#[doc = $doc:literal])+
+        $name:ident : $ty:ty = $default:expr , $range:expr , $reference:literal ;
+    )+) => {
+        /// All solver options. `Default` gives Ipopt's defaults (Ipopt 3.14) for the
+        /// options Ipopt has. Each field is an option of the same name for
+        /// [`Settings::set_option`]; [`Settings::OPTIONS`] lists them with their
+        /// types, defaults, ranges and references.
+        #[derive(Clone, Debug, PartialEq)]
+        #[non_exhaustive]
+        pub struct Settings {
+            $(
+                $(#[doc = $doc])+
+                #[doc = ""]
+                #[doc = concat!("Default `", stringify!($default), "`; ", $reference, ".")]
+                pub $name: $ty,
+            )+
+        }
+
+        impl Default for Settings {
+            fn default() -> Self {
+                Settings { $($name: $default,)+ }
+            }
+        }
+
+        impl Settings {
+            /// Every option, in the order of the table.
+            pub const OPTIONS: &'static [OptionInfo] = &[$(
+                OptionInfo {
+                    name: stringify!($name),
+                    kind: <$ty as OptionValue>::KIND,
+                    default: stringify!($default),
+                    range: $range,
+                    doc: concat!($($doc),+),
+                    reference: $reference,
+                },
+            )+];
+
+            /// Sets an option by its name from text, as an options file or the AMPL
+            /// driver gives it (`"tol"`, `"1e-7"`; `"mu_strategy"`, `"adaptive"`).
+            ///
+            /// Errors name the option: an unknown name, a value that does not parse,
+            /// or a value outside the option's range (then nothing is changed).
+            /// Relations between options (`mu_min ≤ mu_max`, ...) are checked by
+            /// [`Settings::validate`].
+            pub fn set_option(&mut self, name: &str, value: &str) -> Result<(), SettingsError> {
+                match name {
+                    $(stringify!($name) => {
+                        let v = <$ty as OptionValue>::parse_option(name, value)?;
+                        $range.check(name, &v)?;
+                        self.$name = v;
+                        Ok(())
+                    })+
+                    _ => Err(SettingsError::UnknownOption(name.to_string())),
+                }
+            }
+
+            /// The value of an option as text that [`Settings::set_option`] reads
+            /// back (`None` for an unknown name).
+            pub fn option_value(&self, name: &str) -> Option<String> {
+                match name {
+                    $(stringify!($name) => Some(OptionValue::format_option(&self.$name)),)+
+                    _ => None,
+                }
+            }
+
+            /// Checks every option against its own range (the table's).
+            fn validate_ranges(&self) -> Result<(), SettingsError> {
+                $($range.check(stringify!($name), &self.$name)?;)+
+                Ok(())
+            }
+        }
+    };
+}
+
+settings_table! {
     // ---- termination ----
-    /// Desired (scaled) overall optimality error E₀ (`tol`).
-    pub tol: f64,
-    /// Maximal number of iterations, restoration iterations included (`max_iter`).
-    pub max_iter: usize,
-    /// Wall-clock limit in seconds (`max_wall_time`).
-    pub max_wall_time: f64,
-    /// Absolute tolerance on the unscaled dual infeasibility (`dual_inf_tol`).
-    pub dual_inf_tol: f64,
-    /// Absolute tolerance on the unscaled constraint violation (`constr_viol_tol`).
-    pub constr_viol_tol: f64,
-    /// Absolute tolerance on the unscaled complementarity (`compl_inf_tol`).
-    pub compl_inf_tol: f64,
-    /// "Acceptable" optimality error (`acceptable_tol`).
-    pub acceptable_tol: f64,
-    /// Consecutive acceptable iterations that end the solve (`acceptable_iter`; 0 disables).
-    pub acceptable_iter: usize,
-    /// Acceptable unscaled dual infeasibility (`acceptable_dual_inf_tol`).
-    pub acceptable_dual_inf_tol: f64,
-    /// Acceptable unscaled constraint violation (`acceptable_constr_viol_tol`).
-    pub acceptable_constr_viol_tol: f64,
-    /// Acceptable unscaled complementarity (`acceptable_compl_inf_tol`).
-    pub acceptable_compl_inf_tol: f64,
-    /// Acceptable relative objective change between iterations (`acceptable_obj_change_tol`).
-    pub acceptable_obj_change_tol: f64,
-    /// ‖x‖∞ above which the iterates are declared diverging (`diverging_iterates_tol`).
-    pub diverging_iterates_tol: f64,
-    /// Scaling threshold of the optimality error (`s_max`).
-    pub s_max: f64,
+    /// Desired (scaled) overall optimality error E₀.
+    tol: f64 = 1e-8, OptionRange::Positive, "W&B 2006 §2.1 (ε_tol), Ipopt `tol`";
+    /// Maximal number of iterations, restoration iterations included.
+    max_iter: usize = 3000, OptionRange::Any, "Ipopt `max_iter`";
+    /// Wall-clock limit in seconds.
+    max_wall_time: f64 = 1e20, OptionRange::Positive, "Ipopt `max_wall_time`";
+    /// Absolute tolerance on the unscaled dual infeasibility.
+    dual_inf_tol: f64 = 1.0, OptionRange::Positive, "Ipopt `dual_inf_tol`";
+    /// Absolute tolerance on the unscaled constraint violation.
+    constr_viol_tol: f64 = 1e-4, OptionRange::Positive, "Ipopt `constr_viol_tol`";
+    /// Absolute tolerance on the unscaled complementarity.
+    compl_inf_tol: f64 = 1e-4, OptionRange::Positive, "Ipopt `compl_inf_tol`";
+    /// "Acceptable" optimality error.
+    acceptable_tol: f64 = 1e-6, OptionRange::Positive, "Ipopt `acceptable_tol`";
+    /// Consecutive acceptable iterations that end the solve (0 disables).
+    acceptable_iter: usize = 15, OptionRange::Any, "Ipopt `acceptable_iter`";
+    /// Acceptable unscaled dual infeasibility.
+    acceptable_dual_inf_tol: f64 = 1e10, OptionRange::Positive, "Ipopt `acceptable_dual_inf_tol`";
+    /// Acceptable unscaled constraint violation.
+    acceptable_constr_viol_tol: f64 = 1e-2, OptionRange::Positive, "Ipopt `acceptable_constr_viol_tol`";
+    /// Acceptable unscaled complementarity.
+    acceptable_compl_inf_tol: f64 = 1e-2, OptionRange::Positive, "Ipopt `acceptable_compl_inf_tol`";
+    /// Part of the acceptable test: the relative change of the (unscaled) objective
+    /// from the previous iteration, `|f − f_prev| / max(1, |f|)`, must be at most
+    /// this (the first iteration has no previous objective and passes).
+    acceptable_obj_change_tol: f64 = 1e20, OptionRange::NonNegative, "Ipopt `acceptable_obj_change_tol`";
+    /// ‖x‖∞ above which the iterates are declared diverging.
+    diverging_iterates_tol: f64 = 1e20, OptionRange::Positive, "Ipopt `diverging_iterates_tol`";
+    /// Scaling threshold of the optimality error.
+    s_max: f64 = 100.0, OptionRange::Positive, "W&B 2006 eq. (5) (s_max), Ipopt `s_max`";
 
     // ---- barrier parameter ----
-    /// Initial barrier parameter (`mu_init`).
-    pub mu_init: f64,
-    /// Barrier update strategy (`mu_strategy`).
-    pub mu_strategy: MuStrategy,
-    /// Oracle of the adaptive strategy (`mu_oracle`).
-    pub mu_oracle: MuOracle,
-    /// Globalization of the adaptive strategy (`adaptive_mu_globalization`).
-    pub adaptive_mu_globalization: AdaptiveMuGlobalization,
-    /// Iterations within which the KKT error must decrease (`adaptive_mu_kkterror_red_iters`).
-    pub adaptive_mu_kkterror_red_iters: usize,
-    /// Required KKT-error reduction factor (`adaptive_mu_kkterror_red_fact`).
-    pub adaptive_mu_kkterror_red_fact: f64,
-    /// μ of the monotone fallback = this × average complementarity (`adaptive_mu_monotone_init_factor`).
-    pub adaptive_mu_monotone_init_factor: f64,
-    /// Margin factor of the obj-constr filter (`filter_margin_fact`).
-    pub filter_margin_fact: f64,
-    /// Maximal margin of the obj-constr filter (`filter_max_margin`).
-    pub filter_max_margin: f64,
-    /// Largest σ of the oracles (`sigma_max`).
-    pub sigma_max: f64,
-    /// Smallest σ of the oracles (`sigma_min`).
-    pub sigma_min: f64,
-    /// Upper bound of μ = this × initial average complementarity (`mu_max_fact`).
-    pub mu_max_fact: f64,
-    /// Absolute upper bound of μ (`mu_max`).
-    pub mu_max: f64,
-    /// Lower bound of μ (`mu_min`).
-    pub mu_min: f64,
-    /// Barrier subproblem tolerance factor κ_ε (`barrier_tol_factor`).
-    pub barrier_tol_factor: f64,
-    /// κ_μ (`mu_linear_decrease_factor`).
-    pub mu_linear_decrease_factor: f64,
-    /// θ_μ (`mu_superlinear_decrease_power`).
-    pub mu_superlinear_decrease_power: f64,
-    /// Allow several μ decreases in one iteration (`mu_allow_fast_monotone_decrease`).
-    pub mu_allow_fast_monotone_decrease: bool,
-    /// Lower bound of the fraction-to-the-boundary parameter τ (`tau_min`).
-    pub tau_min: f64,
-    /// Bound-multiplier safeguard κ_Σ (`kappa_sigma`).
-    pub kappa_sigma: f64,
-    /// Damping of one-sided bounds κ_d (`kappa_d`).
-    pub kappa_d: f64,
+    /// Initial barrier parameter.
+    mu_init: f64 = 0.1, OptionRange::Positive, "W&B 2006 §3.6 (μ₀), Ipopt `mu_init`";
+    /// Barrier update strategy.
+    mu_strategy: MuStrategy = MuStrategy::Monotone, OptionRange::Any, "Ipopt `mu_strategy`";
+    /// Oracle of the adaptive strategy.
+    mu_oracle: MuOracle = MuOracle::Probing, OptionRange::Any, "Nocedal, Wächter & Waltz 2009, Ipopt `mu_oracle`";
+    /// Globalization of the adaptive strategy.
+    adaptive_mu_globalization: AdaptiveMuGlobalization = AdaptiveMuGlobalization::ObjConstrFilter, OptionRange::Any, "Ipopt `adaptive_mu_globalization`";
+    /// Iterations within which the KKT error must decrease.
+    adaptive_mu_kkterror_red_iters: usize = 4, OptionRange::Any, "Ipopt `adaptive_mu_kkterror_red_iters`";
+    /// Required KKT-error reduction factor.
+    adaptive_mu_kkterror_red_fact: f64 = 0.9999, OptionRange::Open01, "Ipopt `adaptive_mu_kkterror_red_fact`";
+    /// μ of the monotone fallback = this × average complementarity.
+    adaptive_mu_monotone_init_factor: f64 = 0.8, OptionRange::Open01, "Ipopt `adaptive_mu_monotone_init_factor`";
+    /// Margin factor of the obj-constr filter.
+    filter_margin_fact: f64 = 1e-5, OptionRange::NonNegative, "Ipopt `filter_margin_fact`";
+    /// Maximal margin of the obj-constr filter.
+    filter_max_margin: f64 = 1.0, OptionRange::Positive, "Ipopt `filter_max_margin`";
+    /// Largest σ of the oracles.
+    sigma_max: f64 = 100.0, OptionRange::Positive, "Ipopt `sigma_max`";
+    /// Smallest σ of the oracles.
+    sigma_min: f64 = 1e-6, OptionRange::Positive, "Ipopt `sigma_min`";
+    /// Upper bound of μ = this × initial average complementarity.
+    mu_max_fact: f64 = 1e3, OptionRange::Positive, "Ipopt `mu_max_fact`";
+    /// Absolute upper bound of μ.
+    mu_max: f64 = 1e5, OptionRange::Positive, "Ipopt `mu_max`";
+    /// Lower bound of μ.
+    mu_min: f64 = 1e-11, OptionRange::Positive, "Ipopt `mu_min`";
+    /// Barrier subproblem tolerance factor κ_ε.
+    barrier_tol_factor: f64 = 10.0, OptionRange::Positive, "W&B 2006 eq. (7) (κ_ε), Ipopt `barrier_tol_factor`";
+    /// κ_μ of the monotone μ update.
+    mu_linear_decrease_factor: f64 = 0.2, OptionRange::Open01, "W&B 2006 eq. (7) (κ_μ), Ipopt `mu_linear_decrease_factor`";
+    /// θ_μ of the monotone μ update.
+    mu_superlinear_decrease_power: f64 = 1.5, OptionRange::Positive, "W&B 2006 eq. (7) (θ_μ), Ipopt `mu_superlinear_decrease_power`";
+    /// Allow several μ decreases in one iteration.
+    mu_allow_fast_monotone_decrease: bool = true, OptionRange::Any, "Ipopt `mu_allow_fast_monotone_decrease`";
+    /// Lower bound of the fraction-to-the-boundary parameter τ.
+    tau_min: f64 = 0.99, OptionRange::Open01, "W&B 2006 eq. (8) (τ_min), Ipopt `tau_min`";
+    /// Bound-multiplier safeguard κ_Σ.
+    kappa_sigma: f64 = 1e10, OptionRange::Positive, "W&B 2006 eq. (16) (κ_Σ), Ipopt `kappa_sigma`";
+    /// Damping of one-sided bounds κ_d.
+    kappa_d: f64 = 1e-5, OptionRange::NonNegative, "W&B 2006 §3.7 (κ_d), Ipopt `kappa_d`";
 
     // ---- initialization ----
-    /// Relative relaxation of every bound (`bound_relax_factor`).
-    pub bound_relax_factor: f64,
-    /// κ₁: absolute push of x₀ into the bounds (`bound_push`).
-    pub bound_push: f64,
-    /// κ₂: relative push of x₀ into the bounds (`bound_frac`).
-    pub bound_frac: f64,
-    /// κ₁ for the slacks (`slack_bound_push`).
-    pub slack_bound_push: f64,
-    /// κ₂ for the slacks (`slack_bound_frac`).
-    pub slack_bound_frac: f64,
-    /// Initial bound multipliers (`bound_mult_init_val`).
-    pub bound_mult_init_val: f64,
-    /// Least-squares λ₀ discarded if larger than this in ∞-norm (`constr_mult_init_max`).
-    pub constr_mult_init_max: f64,
-    /// Use the problem's initial multipliers (`warm_start_init_point`).
-    pub warm_start_init_point: bool,
-    /// `bound_push` for a warm start (`warm_start_bound_push`).
-    pub warm_start_bound_push: f64,
-    /// `bound_frac` for a warm start (`warm_start_bound_frac`).
-    pub warm_start_bound_frac: f64,
-    /// `slack_bound_push` for a warm start (`warm_start_slack_bound_push`).
-    pub warm_start_slack_bound_push: f64,
-    /// `slack_bound_frac` for a warm start (`warm_start_slack_bound_frac`).
-    pub warm_start_slack_bound_frac: f64,
-    /// Smallest initial bound multiplier for a warm start (`warm_start_mult_bound_push`).
-    pub warm_start_mult_bound_push: f64,
-    /// Largest initial multiplier for a warm start (`warm_start_mult_init_max`).
-    pub warm_start_mult_init_max: f64,
+    /// Relative relaxation of every bound.
+    bound_relax_factor: f64 = 1e-8, OptionRange::NonNegative, "W&B 2006 §3.5, Ipopt `bound_relax_factor`";
+    /// κ₁: absolute push of x₀ into the bounds.
+    bound_push: f64 = 1e-2, OptionRange::Positive, "W&B 2006 §3.6 (κ₁), Ipopt `bound_push`";
+    /// κ₂: relative push of x₀ into the bounds.
+    bound_frac: f64 = 1e-2, OptionRange::LeftOpen(0.0, 0.5), "W&B 2006 §3.6 (κ₂), Ipopt `bound_frac`";
+    /// κ₁ for the slacks.
+    slack_bound_push: f64 = 1e-2, OptionRange::Positive, "Ipopt `slack_bound_push`";
+    /// κ₂ for the slacks.
+    slack_bound_frac: f64 = 1e-2, OptionRange::LeftOpen(0.0, 0.5), "Ipopt `slack_bound_frac`";
+    /// Initial bound multipliers.
+    bound_mult_init_val: f64 = 1.0, OptionRange::Positive, "Ipopt `bound_mult_init_val`";
+    /// Least-squares λ₀ discarded if larger than this in ∞-norm.
+    constr_mult_init_max: f64 = 1e3, OptionRange::NonNegative, "W&B 2006 §3.6 (λ_max), Ipopt `constr_mult_init_max`";
+    /// Use the problem's initial multipliers.
+    warm_start_init_point: bool = false, OptionRange::Any, "Ipopt `warm_start_init_point`";
+    /// `bound_push` for a warm start.
+    warm_start_bound_push: f64 = 1e-3, OptionRange::Positive, "Ipopt `warm_start_bound_push`";
+    /// `bound_frac` for a warm start.
+    warm_start_bound_frac: f64 = 1e-3, OptionRange::LeftOpen(0.0, 0.5), "Ipopt `warm_start_bound_frac`";
+    /// `slack_bound_push` for a warm start.
+    warm_start_slack_bound_push: f64 = 1e-3, OptionRange::Positive, "Ipopt `warm_start_slack_bound_push`";
+    /// `slack_bound_frac` for a warm start.
+    warm_start_slack_bound_frac: f64 = 1e-3, OptionRange::LeftOpen(0.0, 0.5), "Ipopt `warm_start_slack_bound_frac`";
+    /// Smallest initial bound multiplier for a warm start.
+    warm_start_mult_bound_push: f64 = 1e-3, OptionRange::Positive, "Ipopt `warm_start_mult_bound_push`";
+    /// Largest initial multiplier for a warm start.
+    warm_start_mult_init_max: f64 = 1e6, OptionRange::Positive, "Ipopt `warm_start_mult_init_max`";
 
     // ---- line search ----
-    /// θ_max = this × max(1, θ₀) (`theta_max_fact`).
-    pub theta_max_fact: f64,
-    /// θ_min = this × max(1, θ₀) (`theta_min_fact`).
-    pub theta_min_fact: f64,
-    /// Armijo factor η_φ (`eta_phi`).
-    pub eta_phi: f64,
-    /// Switching-condition factor δ (`delta`).
-    pub delta: f64,
-    /// Switching-condition exponent s_φ (`s_phi`).
-    pub s_phi: f64,
-    /// Switching-condition exponent s_θ (`s_theta`).
-    pub s_theta: f64,
-    /// Filter margin γ_φ (`gamma_phi`).
-    pub gamma_phi: f64,
-    /// Filter margin γ_θ (`gamma_theta`).
-    pub gamma_theta: f64,
-    /// Safety factor γ_α of the minimal step (`alpha_min_frac`).
-    pub alpha_min_frac: f64,
-    /// Backtracking factor (`alpha_red_factor`).
-    pub alpha_red_factor: f64,
-    /// Maximal number of second-order corrections (`max_soc`).
-    pub max_soc: usize,
-    /// Required θ reduction of each SOC (`kappa_soc`).
-    pub kappa_soc: f64,
-    /// Reject trials whose barrier objective grows by more than this many orders (`obj_max_inc`).
-    pub obj_max_inc: f64,
-    /// Relative step size below which a step is "tiny" (`tiny_step_tol`).
-    pub tiny_step_tol: f64,
-    /// Largest multiplier step for a tiny step (`tiny_step_y_tol`).
-    pub tiny_step_y_tol: f64,
-    /// Accept every trial step (no line search) (`accept_every_trial_step`).
-    pub accept_every_trial_step: bool,
-    /// Filter resets allowed (`max_filter_resets`). Accepted for Ipopt compatibility;
-    /// the filter-reset heuristic is not implemented yet, so it has no effect.
-    pub max_filter_resets: usize,
-    /// Successive filter rejections that trigger a reset (`filter_reset_trigger`). No
-    /// effect yet (see `max_filter_resets`).
-    pub filter_reset_trigger: usize,
+    /// θ_max = this × max(1, θ₀).
+    theta_max_fact: f64 = 1e4, OptionRange::Positive, "W&B 2006 §3.2 (θ_max), Ipopt `theta_max_fact`";
+    /// θ_min = this × max(1, θ₀).
+    theta_min_fact: f64 = 1e-4, OptionRange::Positive, "W&B 2006 §3.2 (θ_min), Ipopt `theta_min_fact`";
+    /// Armijo factor η_φ.
+    eta_phi: f64 = 1e-8, OptionRange::NonNegative, "W&B 2006 eq. (20) (η_φ), Ipopt `eta_phi`";
+    /// Switching-condition factor δ.
+    delta: f64 = 1.0, OptionRange::Positive, "W&B 2006 eq. (19) (δ), Ipopt `delta`";
+    /// Switching-condition exponent s_φ.
+    s_phi: f64 = 2.3, OptionRange::Above(1.0), "W&B 2006 eq. (19) (s_φ), Ipopt `s_phi`";
+    /// Switching-condition exponent s_θ.
+    s_theta: f64 = 1.1, OptionRange::Above(1.0), "W&B 2006 eq. (19) (s_θ), Ipopt `s_theta`";
+    /// Filter margin γ_φ.
+    gamma_phi: f64 = 1e-8, OptionRange::NonNegative, "W&B 2006 eq. (18) (γ_φ), Ipopt `gamma_phi`";
+    /// Filter margin γ_θ.
+    gamma_theta: f64 = 1e-5, OptionRange::NonNegative, "W&B 2006 eq. (18) (γ_θ), Ipopt `gamma_theta`";
+    /// Safety factor γ_α of the minimal step.
+    alpha_min_frac: f64 = 0.05, OptionRange::Positive, "W&B 2006 eq. (23) (γ_α), Ipopt `alpha_min_frac`";
+    /// Backtracking factor.
+    alpha_red_factor: f64 = 0.5, OptionRange::Open01, "W&B 2006 Alg. A step A-5.10, Ipopt `alpha_red_factor`";
+    /// Maximal number of second-order corrections.
+    max_soc: usize = 4, OptionRange::Any, "W&B 2006 §2.4 (p_max), Ipopt `max_soc`";
+    /// Required θ reduction of each SOC.
+    kappa_soc: f64 = 0.99, OptionRange::Open01, "W&B 2006 Alg. A step A-5.9 (κ_soc), Ipopt `kappa_soc`";
+    /// Reject trials whose barrier objective grows by more than this many orders.
+    obj_max_inc: f64 = 5.0, OptionRange::Positive, "Ipopt `obj_max_inc`";
+    /// Relative step size below which a step is "tiny".
+    tiny_step_tol: f64 = 10.0 * f64::EPSILON, OptionRange::NonNegative, "Ipopt `tiny_step_tol`";
+    /// Largest multiplier step for a tiny step.
+    tiny_step_y_tol: f64 = 1e-2, OptionRange::NonNegative, "Ipopt `tiny_step_y_tol`";
+    /// Accept every trial step (no line search).
+    accept_every_trial_step: bool = false, OptionRange::Any, "Ipopt `accept_every_trial_step`";
+    /// Filter resets allowed in one solve (0 disables the heuristic): after
+    /// `filter_reset_trigger` successive iterations whose last rejected trial point
+    /// was rejected by the filter (not by the sufficient-decrease test), the filter
+    /// is emptied. Ipopt's default is 5; the default here is 0 because the option
+    /// had no effect before it was implemented, and Ipopt's 5 changes the solver's
+    /// established iteration counts (hs065: 26 → 27 iterations).
+    max_filter_resets: usize = 0, OptionRange::Any, "Ipopt `max_filter_resets` (default 5 there)";
+    /// Successive iterations with a filter rejection that trigger a filter reset
+    /// (see `max_filter_resets`).
+    filter_reset_trigger: usize = 5, OptionRange::AtLeast(1.0), "Ipopt `filter_reset_trigger`";
     /// Consecutive accepted steps shorter than the fraction-to-the-boundary step after
-    /// which the watchdog starts (`watchdog_shortened_iter_trigger`; 0 disables): full steps
-    /// are then taken without the filter, and if none of the next
-    /// `watchdog_trial_iter_max` is acceptable to the point where it started, the solver
-    /// returns there and backtracks (not in the restoration phase).
-    pub watchdog_shortened_iter_trigger: usize,
-    /// Provisional full steps of the watchdog before it returns (`watchdog_trial_iter_max`).
-    pub watchdog_trial_iter_max: usize,
+    /// which the watchdog starts (0 disables): full steps are then taken without the
+    /// filter, and if none of the next `watchdog_trial_iter_max` is acceptable to the
+    /// point where it started, the solver returns there and backtracks (not in the
+    /// restoration phase).
+    watchdog_shortened_iter_trigger: usize = 10, OptionRange::Any, "Chamberlain et al. 1982, Ipopt `watchdog_shortened_iter_trigger`";
+    /// Provisional full steps of the watchdog before it returns.
+    watchdog_trial_iter_max: usize = 3, OptionRange::Any, "Ipopt `watchdog_trial_iter_max`";
 
     // ---- inertia correction ----
-    /// δw⁰ (`first_hessian_perturbation`).
-    pub first_hessian_perturbation: f64,
-    /// δw_min (`min_hessian_perturbation`).
-    pub min_hessian_perturbation: f64,
-    /// δw_max (`max_hessian_perturbation`).
-    pub max_hessian_perturbation: f64,
-    /// κ̄w⁺ (`perturb_inc_fact_first`).
-    pub perturb_inc_fact_first: f64,
-    /// κw⁺ (`perturb_inc_fact`).
-    pub perturb_inc_fact: f64,
-    /// κw⁻ (`perturb_dec_fact`).
-    pub perturb_dec_fact: f64,
+    /// δw⁰, the first Hessian perturbation tried.
+    first_hessian_perturbation: f64 = 1e-4, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄w⁰), Ipopt `first_hessian_perturbation`";
+    /// δw_min.
+    min_hessian_perturbation: f64 = 1e-20, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄w_min), Ipopt `min_hessian_perturbation`";
+    /// δw_max.
+    max_hessian_perturbation: f64 = 1e20, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄w_max), Ipopt `max_hessian_perturbation`";
+    /// κ̄w⁺.
+    perturb_inc_fact_first: f64 = 100.0, OptionRange::Above(1.0), "W&B 2006 Alg. IC (κ̄w⁺), Ipopt `perturb_inc_fact_first`";
+    /// κw⁺.
+    perturb_inc_fact: f64 = 8.0, OptionRange::Above(1.0), "W&B 2006 Alg. IC (κw⁺), Ipopt `perturb_inc_fact`";
+    /// κw⁻.
+    perturb_dec_fact: f64 = 1.0 / 3.0, OptionRange::Open01, "W&B 2006 Alg. IC (κw⁻), Ipopt `perturb_dec_fact`";
     /// After this many consecutive iterations whose inertia correction ended with
     /// δw > 0, the correction starts at `κw⁻ · δw_last` instead of first factoring
     /// with δw = 0, on two of every three further iterations of the streak (the third
     /// still tries δw = 0 so a Hessian that became positive definite on the null space
     /// is noticed). Saves up to one factorization per iteration when the Hessian stays
-    /// indefinite; in the spirit of Ipopt's `degen_iters_max` = 3. 0 disables.
-    pub perturbed_iters_skip_unperturbed: usize,
-    /// δ̄c (`jacobian_regularization_value`). The factorization always keeps at
-    /// least this on the constraint diagonal (faer does not pivot across the tree).
-    pub jacobian_regularization_value: f64,
-    /// κc (`jacobian_regularization_exponent`).
-    pub jacobian_regularization_exponent: f64,
-    /// Iterative refinement: minimal steps (`min_refinement_steps`).
-    pub min_refinement_steps: usize,
-    /// Iterative refinement: maximal steps (`max_refinement_steps`).
-    pub max_refinement_steps: usize,
-    /// Iterative refinement: target residual ratio (`residual_ratio_max`).
-    pub residual_ratio_max: f64,
-    /// Residual ratio above which the system is treated as singular (`residual_ratio_singular`).
-    pub residual_ratio_singular: f64,
+    /// indefinite. 0 disables.
+    perturbed_iters_skip_unperturbed: usize = 3, OptionRange::Any, "not in Ipopt (in the spirit of its `degen_iters_max` = 3)";
+    /// δ̄c. The factorization always keeps at least this on the constraint diagonal
+    /// (faer does not pivot across the tree).
+    jacobian_regularization_value: f64 = 1e-8, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄c), Ipopt `jacobian_regularization_value`";
+    /// κc.
+    jacobian_regularization_exponent: f64 = 0.25, OptionRange::NonNegative, "W&B 2006 Alg. IC (κc), Ipopt `jacobian_regularization_exponent`";
+    /// Iterative refinement: minimal steps.
+    min_refinement_steps: usize = 1, OptionRange::Any, "Ipopt `min_refinement_steps`";
+    /// Iterative refinement: maximal steps.
+    max_refinement_steps: usize = 10, OptionRange::Any, "Ipopt `max_refinement_steps`";
+    /// Iterative refinement: target residual ratio.
+    residual_ratio_max: f64 = 1e-10, OptionRange::Positive, "Ipopt `residual_ratio_max`";
+    /// Residual ratio after iterative refinement above which the KKT matrix is
+    /// treated as singular: the search direction is recomputed with a larger
+    /// perturbation (δc first, then δw, as for a zero pivot).
+    residual_ratio_singular: f64 = 1e-5, OptionRange::Positive, "Ipopt `residual_ratio_singular`";
 
     // ---- restoration ----
-    /// ρ (`resto_penalty_parameter`).
-    pub resto_penalty_parameter: f64,
-    /// ζ = this × √μ (`resto_proximity_weight`).
-    pub resto_proximity_weight: f64,
-    /// Restoration ends once θ ≤ this × θ at its start (`required_infeasibility_reduction`).
-    pub required_infeasibility_reduction: f64,
-    /// Bound multipliers larger than this are reset to 1 after restoration (`bound_mult_reset_threshold`).
-    pub bound_mult_reset_threshold: f64,
-    /// Ipopt's `constr_mult_reset_threshold`. Not read yet: after restoration λ is always
-    /// recomputed by least squares and discarded above `constr_mult_init_max`.
-    pub constr_mult_reset_threshold: f64,
-    /// Iterations allowed in one restoration phase (`max_resto_iter`).
-    pub max_resto_iter: usize,
-    /// Start in the restoration phase (`start_with_resto`).
-    pub start_with_resto: bool,
+    /// ρ, the penalty of the restoration objective.
+    resto_penalty_parameter: f64 = 1000.0, OptionRange::Positive, "W&B 2006 eq. (30) (ρ), Ipopt `resto_penalty_parameter`";
+    /// ζ = this × √μ, the weight of the proximity term.
+    resto_proximity_weight: f64 = 1.0, OptionRange::Positive, "W&B 2006 eq. (30) (ζ), Ipopt `resto_proximity_weight`";
+    /// Restoration ends once θ ≤ this × θ at its start.
+    required_infeasibility_reduction: f64 = 0.9, OptionRange::Open01, "W&B 2006 §3.3 (κ_resto), Ipopt `required_infeasibility_reduction`";
+    /// Bound multipliers larger than this are reset to 1 after restoration.
+    bound_mult_reset_threshold: f64 = 1e3, OptionRange::NonNegative, "Ipopt `bound_mult_reset_threshold`";
+    /// After restoration the constraint multipliers are re-estimated by least squares
+    /// and set to zero if the estimate is larger than this in ∞-norm. 0 (the default)
+    /// uses `constr_mult_init_max` as the threshold, as the initial estimate does
+    /// (Ipopt's 0 sets them to zero without an estimate: use a tiny positive value
+    /// for that).
+    constr_mult_reset_threshold: f64 = 0.0, OptionRange::NonNegative, "Ipopt `constr_mult_reset_threshold` (0 differs, see above)";
+    /// Iterations allowed in one restoration phase.
+    max_resto_iter: usize = 3_000_000, OptionRange::Any, "Ipopt `max_resto_iter`";
+    /// Start in the restoration phase.
+    start_with_resto: bool = false, OptionRange::Any, "Ipopt `start_with_resto`";
+
+    // ---- linear algebra ----
+    /// The backend that factors the KKT matrix.
+    linear_solver: LinearSolver = LinearSolver::CachedLdl, OptionRange::Any, "Ipopt `linear_solver` (other backends)";
 
     // ---- scaling ----
-    /// Scaling method (`nlp_scaling_method`).
-    pub nlp_scaling_method: NlpScalingMethod,
-    /// Target largest gradient entry (`nlp_scaling_max_gradient`).
-    pub nlp_scaling_max_gradient: f64,
-    /// Smallest scaling factor (`nlp_scaling_min_value`).
-    pub nlp_scaling_min_value: f64,
-    /// User factor on the objective (`obj_scaling_factor`; negative maximizes).
-    pub obj_scaling_factor: f64,
+    /// Scaling method.
+    nlp_scaling_method: NlpScalingMethod = NlpScalingMethod::GradientBased, OptionRange::Any, "W&B 2006 §3.8, Ipopt `nlp_scaling_method`";
+    /// Target largest gradient entry.
+    nlp_scaling_max_gradient: f64 = 100.0, OptionRange::Positive, "W&B 2006 §3.8 (g_max), Ipopt `nlp_scaling_max_gradient`";
+    /// Smallest scaling factor.
+    nlp_scaling_min_value: f64 = 1e-8, OptionRange::Positive, "Ipopt `nlp_scaling_min_value`";
+    /// User factor on the objective (negative maximizes).
+    obj_scaling_factor: f64 = 1.0, OptionRange::NonZeroFinite, "Ipopt `obj_scaling_factor`";
 
     // ---- presolve (not in Ipopt) ----
     /// Turn rows that are linear in a single variable (`a·x_i ∈ [l, u]`) into bounds of
-    /// `x_i`, mapping their multipliers back at the end (`presolve_single_variable_rows`).
-    pub presolve_single_variable_rows: bool,
+    /// `x_i`, mapping their multipliers back at the end.
+    presolve_single_variable_rows: bool = false, OptionRange::Any, "not in Ipopt";
 
     // ---- output ----
-    /// Verbosity as Ipopt's `print_level`: 0 silent, 1–2 errors, 3 footer, 4 header and
-    /// footer, ≥ 5 the iteration table too.
-    pub print_level: u8,
-    /// Keep every [`crate::IterationRecord`] in the result (`keep_history`, not in Ipopt).
-    pub keep_history: bool,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Settings {
-            tol: 1e-8,
-            max_iter: 3000,
-            max_wall_time: 1e20,
-            dual_inf_tol: 1.0,
-            constr_viol_tol: 1e-4,
-            compl_inf_tol: 1e-4,
-            acceptable_tol: 1e-6,
-            acceptable_iter: 15,
-            acceptable_dual_inf_tol: 1e10,
-            acceptable_constr_viol_tol: 1e-2,
-            acceptable_compl_inf_tol: 1e-2,
-            acceptable_obj_change_tol: 1e20,
-            diverging_iterates_tol: 1e20,
-            s_max: 100.0,
-            mu_init: 0.1,
-            mu_strategy: MuStrategy::Monotone,
-            mu_oracle: MuOracle::Probing,
-            adaptive_mu_globalization: AdaptiveMuGlobalization::ObjConstrFilter,
-            adaptive_mu_kkterror_red_iters: 4,
-            adaptive_mu_kkterror_red_fact: 0.9999,
-            adaptive_mu_monotone_init_factor: 0.8,
-            filter_margin_fact: 1e-5,
-            filter_max_margin: 1.0,
-            sigma_max: 100.0,
-            sigma_min: 1e-6,
-            mu_max_fact: 1e3,
-            mu_max: 1e5,
-            mu_min: 1e-11,
-            barrier_tol_factor: 10.0,
-            mu_linear_decrease_factor: 0.2,
-            mu_superlinear_decrease_power: 1.5,
-            mu_allow_fast_monotone_decrease: true,
-            tau_min: 0.99,
-            kappa_sigma: 1e10,
-            kappa_d: 1e-5,
-            bound_relax_factor: 1e-8,
-            bound_push: 1e-2,
-            bound_frac: 1e-2,
-            slack_bound_push: 1e-2,
-            slack_bound_frac: 1e-2,
-            bound_mult_init_val: 1.0,
-            constr_mult_init_max: 1e3,
-            warm_start_init_point: false,
-            warm_start_bound_push: 1e-3,
-            warm_start_bound_frac: 1e-3,
-            warm_start_slack_bound_push: 1e-3,
-            warm_start_slack_bound_frac: 1e-3,
-            warm_start_mult_bound_push: 1e-3,
-            warm_start_mult_init_max: 1e6,
-            theta_max_fact: 1e4,
-            theta_min_fact: 1e-4,
-            eta_phi: 1e-8,
-            delta: 1.0,
-            s_phi: 2.3,
-            s_theta: 1.1,
-            gamma_phi: 1e-8,
-            gamma_theta: 1e-5,
-            alpha_min_frac: 0.05,
-            alpha_red_factor: 0.5,
-            max_soc: 4,
-            kappa_soc: 0.99,
-            obj_max_inc: 5.0,
-            tiny_step_tol: 10.0 * f64::EPSILON,
-            tiny_step_y_tol: 1e-2,
-            accept_every_trial_step: false,
-            max_filter_resets: 5,
-            filter_reset_trigger: 5,
-            watchdog_shortened_iter_trigger: 10,
-            watchdog_trial_iter_max: 3,
-            first_hessian_perturbation: 1e-4,
-            min_hessian_perturbation: 1e-20,
-            max_hessian_perturbation: 1e20,
-            perturb_inc_fact_first: 100.0,
-            perturb_inc_fact: 8.0,
-            perturb_dec_fact: 1.0 / 3.0,
-            perturbed_iters_skip_unperturbed: 3,
-            jacobian_regularization_value: 1e-8,
-            jacobian_regularization_exponent: 0.25,
-            min_refinement_steps: 1,
-            max_refinement_steps: 10,
-            residual_ratio_max: 1e-10,
-            residual_ratio_singular: 1e-5,
-            resto_penalty_parameter: 1000.0,
-            resto_proximity_weight: 1.0,
-            required_infeasibility_reduction: 0.9,
-            bound_mult_reset_threshold: 1e3,
-            constr_mult_reset_threshold: 0.0,
-            max_resto_iter: 3_000_000,
-            start_with_resto: false,
-            nlp_scaling_method: NlpScalingMethod::GradientBased,
-            nlp_scaling_max_gradient: 100.0,
-            nlp_scaling_min_value: 1e-8,
-            obj_scaling_factor: 1.0,
-            presolve_single_variable_rows: false,
-            print_level: 5,
-            keep_history: false,
-        }
-    }
-}
-
-fn parse_f64(name: &str, v: &str) -> Result<f64, SettingsError> {
-    v.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|x| !x.is_nan())
-        .ok_or_else(|| SettingsError::BadValue {
-            name: name.into(),
-            value: v.into(),
-            expected: "a real number".into(),
-        })
-}
-
-fn parse_usize(name: &str, v: &str) -> Result<usize, SettingsError> {
-    let t = v.trim();
-    if let Ok(i) = t.parse::<usize>() {
-        return Ok(i);
-    }
-    // AMPL drivers sometimes pass integers as reals ("3000.0" or "1e3").
-    match t.parse::<f64>() {
-        Ok(x) if x >= 0.0 && x.fract() == 0.0 && x <= usize::MAX as f64 => Ok(x as usize),
-        _ => Err(SettingsError::BadValue {
-            name: name.into(),
-            value: v.into(),
-            expected: "a non-negative integer".into(),
-        }),
-    }
-}
-
-fn parse_bool(name: &str, v: &str) -> Result<bool, SettingsError> {
-    match v.trim().to_ascii_lowercase().as_str() {
-        "yes" | "true" | "1" | "on" => Ok(true),
-        "no" | "false" | "0" | "off" => Ok(false),
-        _ => Err(SettingsError::BadValue {
-            name: name.into(),
-            value: v.into(),
-            expected: "yes or no".into(),
-        }),
-    }
-}
-
-fn bad_enum(name: &str, v: &str, expected: &str) -> SettingsError {
-    SettingsError::BadValue {
-        name: name.into(),
-        value: v.into(),
-        expected: expected.into(),
-    }
+    /// Verbosity as Ipopt's: 0 silent, 1–2 errors, 3 footer, 4 header and footer,
+    /// ≥ 5 the iteration table too.
+    print_level: u8 = 5, OptionRange::Closed(0.0, 12.0), "Ipopt `print_level`";
+    /// Keep every [`crate::IterationRecord`] in the result.
+    keep_history: bool = false, OptionRange::Any, "not in Ipopt";
 }
 
 impl Settings {
-    /// Sets an option by its Ipopt name from text, as an options file or the AMPL
-    /// driver gives it (`"tol"`, `"1e-7"`; `"mu_strategy"`, `"adaptive"`).
-    ///
-    /// Errors name the option: an unknown name, or a value that does not parse. The
-    /// range is checked later by [`Settings::validate`].
-    pub fn set_option(&mut self, name: &str, value: &str) -> Result<(), SettingsError> {
-        macro_rules! reals {
-            ($($f:ident),*) => {
-                match name { $(stringify!($f) => { self.$f = parse_f64(name, value)?; return Ok(()); })* _ => {} }
-            };
-        }
-        macro_rules! ints {
-            ($($f:ident),*) => {
-                match name { $(stringify!($f) => { self.$f = parse_usize(name, value)?; return Ok(()); })* _ => {} }
-            };
-        }
-        macro_rules! bools {
-            ($($f:ident),*) => {
-                match name { $(stringify!($f) => { self.$f = parse_bool(name, value)?; return Ok(()); })* _ => {} }
-            };
-        }
-        reals!(
-            tol,
-            max_wall_time,
-            dual_inf_tol,
-            constr_viol_tol,
-            compl_inf_tol,
-            acceptable_tol,
-            acceptable_dual_inf_tol,
-            acceptable_constr_viol_tol,
-            acceptable_compl_inf_tol,
-            acceptable_obj_change_tol,
-            diverging_iterates_tol,
-            s_max,
-            mu_init,
-            adaptive_mu_kkterror_red_fact,
-            adaptive_mu_monotone_init_factor,
-            filter_margin_fact,
-            filter_max_margin,
-            sigma_max,
-            sigma_min,
-            mu_max_fact,
-            mu_max,
-            mu_min,
-            barrier_tol_factor,
-            mu_linear_decrease_factor,
-            mu_superlinear_decrease_power,
-            tau_min,
-            kappa_sigma,
-            kappa_d,
-            bound_relax_factor,
-            bound_push,
-            bound_frac,
-            slack_bound_push,
-            slack_bound_frac,
-            bound_mult_init_val,
-            constr_mult_init_max,
-            warm_start_bound_push,
-            warm_start_bound_frac,
-            warm_start_slack_bound_push,
-            warm_start_slack_bound_frac,
-            warm_start_mult_bound_push,
-            warm_start_mult_init_max,
-            theta_max_fact,
-            theta_min_fact,
-            eta_phi,
-            delta,
-            s_phi,
-            s_theta,
-            gamma_phi,
-            gamma_theta,
-            alpha_min_frac,
-            alpha_red_factor,
-            kappa_soc,
-            obj_max_inc,
-            tiny_step_tol,
-            tiny_step_y_tol,
-            first_hessian_perturbation,
-            min_hessian_perturbation,
-            max_hessian_perturbation,
-            perturb_inc_fact_first,
-            perturb_inc_fact,
-            perturb_dec_fact,
-            jacobian_regularization_value,
-            jacobian_regularization_exponent,
-            residual_ratio_max,
-            residual_ratio_singular,
-            resto_penalty_parameter,
-            resto_proximity_weight,
-            required_infeasibility_reduction,
-            bound_mult_reset_threshold,
-            constr_mult_reset_threshold,
-            nlp_scaling_max_gradient,
-            nlp_scaling_min_value,
-            obj_scaling_factor
-        );
-        ints!(
-            max_iter,
-            acceptable_iter,
-            adaptive_mu_kkterror_red_iters,
-            max_soc,
-            max_filter_resets,
-            filter_reset_trigger,
-            watchdog_shortened_iter_trigger,
-            watchdog_trial_iter_max,
-            perturbed_iters_skip_unperturbed,
-            min_refinement_steps,
-            max_refinement_steps,
-            max_resto_iter
-        );
-        bools!(
-            mu_allow_fast_monotone_decrease,
-            warm_start_init_point,
-            accept_every_trial_step,
-            start_with_resto,
-            presolve_single_variable_rows,
-            keep_history
-        );
-        let v = value.trim().to_ascii_lowercase();
-        match name {
-            "mu_strategy" => {
-                self.mu_strategy = match v.as_str() {
-                    "monotone" => MuStrategy::Monotone,
-                    "adaptive" => MuStrategy::Adaptive,
-                    _ => return Err(bad_enum(name, value, "monotone or adaptive")),
-                }
-            }
-            "mu_oracle" => {
-                self.mu_oracle = match v.as_str() {
-                    "probing" => MuOracle::Probing,
-                    "loqo" => MuOracle::Loqo,
-                    _ => {
-                        return Err(bad_enum(
-                            name,
-                            value,
-                            "probing or loqo (quality-function is not implemented)",
-                        ))
-                    }
-                }
-            }
-            "adaptive_mu_globalization" => {
-                self.adaptive_mu_globalization = match v.as_str() {
-                    "obj-constr-filter" => AdaptiveMuGlobalization::ObjConstrFilter,
-                    "kkt-error" => AdaptiveMuGlobalization::KktError,
-                    "never-monotone-mode" => AdaptiveMuGlobalization::NeverMonotoneMode,
-                    _ => {
-                        return Err(bad_enum(
-                            name,
-                            value,
-                            "obj-constr-filter, kkt-error or never-monotone-mode",
-                        ))
-                    }
-                }
-            }
-            "nlp_scaling_method" => {
-                self.nlp_scaling_method = match v.as_str() {
-                    "gradient-based" => NlpScalingMethod::GradientBased,
-                    "none" => NlpScalingMethod::None,
-                    _ => return Err(bad_enum(name, value, "gradient-based or none")),
-                }
-            }
-            "print_level" => {
-                let p = parse_usize(name, value)?;
-                self.print_level = p.min(12) as u8;
-            }
-            _ => return Err(SettingsError::UnknownOption(name.to_string())),
-        }
-        Ok(())
-    }
-
-    /// Checks every value against its valid range; the error names the first bad option.
+    /// Checks every value against its range and the relations between options; the
+    /// error names the first bad option.
     pub fn validate(&self) -> Result<(), SettingsError> {
-        fn err(name: &str, value: f64, reason: &str) -> SettingsError {
-            SettingsError::OutOfRange {
-                name: name.into(),
-                value: format!("{value:e}"),
-                reason: reason.into(),
-            }
-        }
-        macro_rules! positive {
-            ($($f:ident),*) => { $( if !(self.$f > 0.0) || self.$f.is_nan() { return Err(err(stringify!($f), self.$f, "must be > 0")); } )* };
-        }
-        macro_rules! nonneg {
-            ($($f:ident),*) => { $( if !(self.$f >= 0.0) { return Err(err(stringify!($f), self.$f, "must be >= 0")); } )* };
-        }
-        macro_rules! open01 {
-            ($($f:ident),*) => { $( if !(self.$f > 0.0 && self.$f < 1.0) { return Err(err(stringify!($f), self.$f, "must be in (0, 1)")); } )* };
-        }
-        positive!(
-            tol,
-            max_wall_time,
-            dual_inf_tol,
-            constr_viol_tol,
-            compl_inf_tol,
-            acceptable_tol,
-            acceptable_dual_inf_tol,
-            acceptable_constr_viol_tol,
-            acceptable_compl_inf_tol,
-            acceptable_obj_change_tol,
-            diverging_iterates_tol,
-            s_max,
-            mu_init,
-            sigma_max,
-            sigma_min,
-            mu_max_fact,
-            mu_max,
-            mu_min,
-            barrier_tol_factor,
-            mu_superlinear_decrease_power,
-            kappa_sigma,
-            bound_push,
-            slack_bound_push,
-            bound_mult_init_val,
-            warm_start_bound_push,
-            warm_start_slack_bound_push,
-            warm_start_mult_bound_push,
-            warm_start_mult_init_max,
-            theta_max_fact,
-            theta_min_fact,
-            delta,
-            alpha_min_frac,
-            obj_max_inc,
-            first_hessian_perturbation,
-            min_hessian_perturbation,
-            max_hessian_perturbation,
-            perturb_inc_fact_first,
-            perturb_inc_fact,
-            jacobian_regularization_value,
-            residual_ratio_max,
-            residual_ratio_singular,
-            resto_penalty_parameter,
-            resto_proximity_weight,
-            nlp_scaling_max_gradient,
-            nlp_scaling_min_value,
-            filter_max_margin
-        );
-        nonneg!(
-            kappa_d,
-            bound_relax_factor,
-            constr_mult_init_max,
-            eta_phi,
-            gamma_phi,
-            gamma_theta,
-            tiny_step_tol,
-            tiny_step_y_tol,
-            jacobian_regularization_exponent,
-            bound_mult_reset_threshold,
-            constr_mult_reset_threshold,
-            filter_margin_fact
-        );
-        open01!(
-            mu_linear_decrease_factor,
-            tau_min,
-            alpha_red_factor,
-            kappa_soc,
-            perturb_dec_fact,
-            required_infeasibility_reduction,
-            adaptive_mu_kkterror_red_fact,
-            adaptive_mu_monotone_init_factor
-        );
-        if !(self.bound_frac > 0.0 && self.bound_frac <= 0.5) {
-            return Err(err("bound_frac", self.bound_frac, "must be in (0, 0.5]"));
-        }
-        if !(self.slack_bound_frac > 0.0 && self.slack_bound_frac <= 0.5) {
-            return Err(err(
-                "slack_bound_frac",
-                self.slack_bound_frac,
-                "must be in (0, 0.5]",
-            ));
-        }
-        if !(self.warm_start_bound_frac > 0.0 && self.warm_start_bound_frac <= 0.5) {
-            return Err(err(
-                "warm_start_bound_frac",
-                self.warm_start_bound_frac,
-                "must be in (0, 0.5]",
-            ));
-        }
-        if !(self.warm_start_slack_bound_frac > 0.0 && self.warm_start_slack_bound_frac <= 0.5) {
-            return Err(err(
-                "warm_start_slack_bound_frac",
-                self.warm_start_slack_bound_frac,
-                "must be in (0, 0.5]",
-            ));
-        }
-        if self.s_phi <= 1.0 || self.s_phi.is_nan() {
-            return Err(err("s_phi", self.s_phi, "must be > 1"));
-        }
-        if self.s_theta <= 1.0 || self.s_theta.is_nan() {
-            return Err(err("s_theta", self.s_theta, "must be > 1"));
-        }
-        if self.perturb_inc_fact <= 1.0 {
-            return Err(err(
-                "perturb_inc_fact",
-                self.perturb_inc_fact,
-                "must be > 1",
-            ));
-        }
-        if self.perturb_inc_fact_first <= 1.0 {
-            return Err(err(
-                "perturb_inc_fact_first",
-                self.perturb_inc_fact_first,
-                "must be > 1",
-            ));
-        }
+        self.validate_ranges()?;
+        let relation = |name: &str, value: String, reason: &str| SettingsError::OutOfRange {
+            name: name.into(),
+            value,
+            reason: reason.into(),
+        };
         if self.sigma_min > self.sigma_max {
-            return Err(err("sigma_min", self.sigma_min, "must be <= sigma_max"));
+            return Err(relation(
+                "sigma_min",
+                self.sigma_min.format_option(),
+                "must be <= sigma_max",
+            ));
         }
         if self.mu_min > self.mu_max {
-            return Err(err("mu_min", self.mu_min, "must be <= mu_max"));
+            return Err(relation(
+                "mu_min",
+                self.mu_min.format_option(),
+                "must be <= mu_max",
+            ));
         }
         if self.min_hessian_perturbation > self.max_hessian_perturbation {
-            return Err(err(
+            return Err(relation(
                 "min_hessian_perturbation",
-                self.min_hessian_perturbation,
+                self.min_hessian_perturbation.format_option(),
                 "must be <= max_hessian_perturbation",
             ));
         }
         if self.min_refinement_steps > self.max_refinement_steps {
-            return Err(err(
+            return Err(relation(
                 "min_refinement_steps",
-                self.min_refinement_steps as f64,
+                self.min_refinement_steps.format_option(),
                 "must be <= max_refinement_steps",
             ));
         }
-        if self.obj_scaling_factor == 0.0 || !self.obj_scaling_factor.is_finite() {
-            return Err(err(
-                "obj_scaling_factor",
-                self.obj_scaling_factor,
-                "must be finite and non-zero",
-            ));
-        }
         Ok(())
+    }
+
+    /// The threshold of the least-squares multiplier estimate after restoration
+    /// (`constr_mult_reset_threshold`, or `constr_mult_init_max` if that is 0).
+    pub fn restoration_multiplier_threshold(&self) -> f64 {
+        if self.constr_mult_reset_threshold > 0.0 {
+            self.constr_mult_reset_threshold
+        } else {
+            self.constr_mult_init_max
+        }
     }
 }

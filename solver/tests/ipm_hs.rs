@@ -971,3 +971,177 @@ fn watchdog_started_after_every_shortened_step_still_solves_every_problem() {
     }
     assert!(watchdog_steps > 0, "the watchdog never took a step");
 }
+
+/// `linear_solver`: every other backend solves every problem to the graded
+/// tolerance, with the objective of the default backend.
+#[test]
+fn every_linear_solver_backend_solves_every_problem_alike() {
+    use polyfly_solver::LinearSolver;
+    let reference: Vec<SolveResult> = all_cases().into_iter().map(|c| solve(c).0).collect();
+    for backend in [
+        LinearSolver::FaerAuto,
+        LinearSolver::FaerSimplicial,
+        LinearSolver::FaerSupernodal,
+        LinearSolver::Dense,
+    ] {
+        let mut same_iterations = 0;
+        for (case, r0) in all_cases().into_iter().zip(&reference) {
+            let (name, f_star) = (case.name, case.f_star);
+            let mut s = Settings::default();
+            s.print_level = 0;
+            s.linear_solver = backend;
+            let r = Solver::new(case.nlp, s).expect("valid problem").solve();
+            check(name, &r, f_star);
+            assert!(
+                (r.objective - r0.objective).abs() <= 1e-8 * r0.objective.abs().max(1.0),
+                "{name} with {backend:?}: f = {} but {} with the default backend",
+                r.objective,
+                r0.objective
+            );
+            same_iterations += usize::from(r.iterations == r0.iterations);
+        }
+        // round-off may change a step somewhere, but not the typical iteration count
+        assert!(
+            same_iterations * 10 >= 8 * reference.len(),
+            "{backend:?}: the same iteration count on only {same_iterations} problems"
+        );
+    }
+}
+
+/// Settings for the acceptable-termination tests: `tol` out of reach, so the solve
+/// ends at the acceptable level.
+fn acceptable_only() -> Settings {
+    let mut s = Settings::default();
+    s.print_level = 0;
+    s.tol = 1e-300;
+    s.acceptable_tol = 1e-3;
+    s.acceptable_iter = 2;
+    s
+}
+
+/// `acceptable_obj_change_tol`: a tight bound on the objective change between
+/// iterations postpones acceptable termination.
+#[test]
+fn tight_acceptable_obj_change_tol_postpones_acceptable_termination() {
+    let mut postponed = 0;
+    for case in all_cases() {
+        let name = case.name;
+        let loose = Solver::new(case.nlp, acceptable_only()).unwrap().solve();
+        let mut s = acceptable_only();
+        s.acceptable_obj_change_tol = 1e-14;
+        let tight = Solver::new(
+            all_cases()
+                .into_iter()
+                .find(|c| c.name == name)
+                .unwrap()
+                .nlp,
+            s,
+        )
+        .unwrap()
+        .solve();
+        assert!(
+            tight.iterations >= loose.iterations,
+            "{name}: {} iterations with the tight tolerance, {} without",
+            tight.iterations,
+            loose.iterations
+        );
+        postponed += usize::from(tight.iterations > loose.iterations);
+    }
+    assert!(
+        postponed > 0,
+        "the objective-change test never postponed termination"
+    );
+}
+
+/// Solves every case with the default settings changed by `configure`, keeping the
+/// iteration history.
+fn solve_all(configure: impl Fn(&mut Settings)) -> Vec<(&'static str, SolveResult)> {
+    all_cases()
+        .into_iter()
+        .map(|case| {
+            let mut s = Settings::default();
+            s.print_level = 0;
+            s.keep_history = true;
+            configure(&mut s);
+            (
+                case.name,
+                Solver::new(case.nlp, s).expect("valid problem").solve(),
+            )
+        })
+        .collect()
+}
+
+/// Whether two runs took different paths (another iteration count or other iterates).
+fn paths_differ(a: &SolveResult, b: &SolveResult) -> bool {
+    let key = |r: &SolveResult| -> Vec<(u64, u64, u64)> {
+        r.history
+            .iter()
+            .flatten()
+            .map(|h| {
+                (
+                    h.objective.to_bits(),
+                    h.inf_pr.to_bits(),
+                    h.inf_du.to_bits(),
+                )
+            })
+            .collect()
+    };
+    a.iterations != b.iterations || key(a) != key(b)
+}
+
+/// `max_filter_resets` / `filter_reset_trigger`: a reset after every iteration with a
+/// filter rejection changes the path somewhere, and every problem is still solved.
+#[test]
+fn filter_reset_heuristic_changes_the_path_and_still_solves() {
+    let off = solve_all(|s| s.max_filter_resets = 0);
+    let eager = solve_all(|s| {
+        s.max_filter_resets = 1000;
+        s.filter_reset_trigger = 1;
+    });
+    let mut changed = 0;
+    for (((name, a), (_, b)), case) in off.iter().zip(&eager).zip(all_cases()) {
+        check(name, b, case.f_star);
+        changed += usize::from(paths_differ(a, b));
+    }
+    assert!(changed > 0, "the filter was never reset");
+}
+
+/// `constr_mult_reset_threshold`: after a restoration phase (forced by
+/// `start_with_resto`) the least-squares multipliers are dropped when they exceed
+/// it; 0 means `constr_mult_init_max`, and a tiny threshold changes the path.
+#[test]
+fn constr_mult_reset_threshold_decides_the_multipliers_after_restoration() {
+    let default = solve_all(|s| s.start_with_resto = true);
+    let same = solve_all(|s| {
+        s.start_with_resto = true;
+        s.constr_mult_reset_threshold = s.constr_mult_init_max;
+    });
+    let tiny = solve_all(|s| {
+        s.start_with_resto = true;
+        s.constr_mult_reset_threshold = 1e-300;
+    });
+    let mut changed = 0;
+    for (((name, a), (_, b)), (_, c)) in default.iter().zip(&same).zip(&tiny) {
+        assert!(!paths_differ(a, b), "{name}: 0 is not constr_mult_init_max");
+        changed += usize::from(paths_differ(a, c));
+    }
+    assert!(changed > 0, "the multiplier reset never mattered");
+}
+
+/// `residual_ratio_singular`: a threshold below what refinement reaches makes the
+/// solver treat the KKT matrix as singular (more perturbation, more
+/// factorizations); nothing panics.
+#[test]
+fn residual_ratio_singular_triggers_the_singular_treatment() {
+    let default = solve_all(|_| {});
+    let strict = solve_all(|s| s.residual_ratio_singular = 1e-300);
+    let mut more = 0;
+    for ((name, a), (_, b)) in default.iter().zip(&strict) {
+        assert!(
+            b.stats.n_factorizations >= a.stats.n_factorizations || b.iterations != a.iterations,
+            "{name}"
+        );
+        more += usize::from(b.stats.n_factorizations > a.stats.n_factorizations);
+    }
+    assert!(more > 0, "the singular treatment never ran");
+}

@@ -28,7 +28,8 @@ const USAGE: &str = "usage:
   polyfly-nlp STUB[.nl] [-AMPL] [--json] [--solver polyfly|ipopt] [--no-sol] [KEY=VALUE ...]
   polyfly-nlp compare DIR [KEY=VALUE ...]
   polyfly-nlp convert IN.nl OUT.nl (--text | --binary)
-options: Ipopt's names (tol, max_iter, print_level, mu_strategy, acceptable_tol, max_wall_time, ...),
+options: Ipopt's names (tol, max_iter, print_level, mu_strategy, acceptable_tol, max_wall_time, ...)
+  and linear_solver=cached-ldl|faer-auto|faer-simplicial|faer-supernodal|dense;
 also read from the environment variable polyfly_nlp_options; objno=K picks objective K (1-based).";
 
 /// Which solver runs the problem.
@@ -164,17 +165,28 @@ fn build_problem(
     })
 }
 
-fn solve_polyfly(
-    problem: AmplProblem,
-    opts: &[(String, String)],
-    quiet: bool,
-) -> Result<RunSummary, Fail> {
+/// The solver settings from `KEY=VALUE` pairs. Nothing is ignored: an unknown
+/// option, a value that does not parse, a value out of range or inconsistent
+/// options (`mu_min > mu_max`, ...) is a usage error naming the option.
+fn settings_from_options(opts: &[(String, String)]) -> Result<Settings, Fail> {
     let mut settings = Settings::default();
     for (k, v) in opts {
         settings
             .set_option(k, v)
             .map_err(|e| usage(format!("option {k}={v}: {e}")))?;
     }
+    settings
+        .validate()
+        .map_err(|e| usage(format!("invalid options: {e}")))?;
+    Ok(settings)
+}
+
+fn solve_polyfly(
+    problem: AmplProblem,
+    opts: &[(String, String)],
+    quiet: bool,
+) -> Result<RunSummary, Fail> {
+    let mut settings = settings_from_options(opts)?;
     if quiet {
         settings.print_level = 0;
     }
@@ -456,6 +468,11 @@ fn compare_command(args: &[String]) -> Result<u8, Fail> {
         return Err(usage("compare needs a directory"));
     };
     let opts = collect_options(&args[1..])?;
+    // Check the options once, before any problem runs: a bad option is an error of
+    // the command, not a row of "error" cells (objno is the driver's, not the solver's).
+    let solver_opts: Vec<(String, String)> =
+        opts.iter().filter(|(k, _)| k != "objno").cloned().collect();
+    settings_from_options(&solver_opts)?;
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| Fail {
             code: 1,

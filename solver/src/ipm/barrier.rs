@@ -27,26 +27,29 @@ pub(crate) struct MuState {
 }
 
 impl<'a, P: NlpProblem> Solver<'a, P> {
-    /// Step 2 of the main loop.
+    /// the barrier problem's convergence test and the μ update.
     pub(crate) fn update_barrier_parameter(&mut self) {
         if self.settings.mu_strategy == MuStrategy::Adaptive {
-            if !self.mu_state.started {
-                self.mu_state.started = true;
-                self.mu_state.free_mode = true;
-                self.mu_state.refs.clear();
-                self.mu_state.refs.push(self.res.e0);
-                self.mu_state.filter.clear();
-                self.mu_state.filter.push((self.f, self.res.theta));
+            if !self.barrier.adaptive.started {
+                self.barrier.adaptive.started = true;
+                self.barrier.adaptive.free_mode = true;
+                self.barrier.adaptive.refs.clear();
+                self.barrier.adaptive.refs.push(self.res.e0);
+                self.barrier.adaptive.filter.clear();
+                self.barrier
+                    .adaptive
+                    .filter
+                    .push((self.cur.f, self.res.theta));
                 return;
             }
-            if self.mu_state.free_mode {
+            if self.barrier.adaptive.free_mode {
                 if !self.adaptive_progress_ok() {
                     // fall back to monotone mode
-                    self.mu_state.free_mode = false;
-                    let avg = average_complementarity(&self.st, &self.cur);
+                    self.barrier.adaptive.free_mode = false;
+                    let avg = average_complementarity(&self.st, &self.cur.iterate);
                     let mu = (self.settings.adaptive_mu_monotone_init_factor * avg).clamp(
                         self.settings.mu_min,
-                        self.mu_state.mu_max.max(self.settings.mu_min),
+                        self.barrier.adaptive.mu_max.max(self.settings.mu_min),
                     );
                     self.set_mu(mu);
                     self.compute_residuals();
@@ -56,12 +59,15 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
             // monotone mode of the adaptive strategy: back to free mode once the
             // barrier problem is solved
-            if self.res.emu <= self.settings.barrier_tol_factor * self.mu {
-                self.mu_state.free_mode = true;
-                self.mu_state.refs.clear();
-                self.mu_state.refs.push(self.res.e0);
-                self.mu_state.filter.clear();
-                self.mu_state.filter.push((self.f, self.res.theta));
+            if self.res.emu <= self.settings.barrier_tol_factor * self.barrier.mu {
+                self.barrier.adaptive.free_mode = true;
+                self.barrier.adaptive.refs.clear();
+                self.barrier.adaptive.refs.push(self.res.e0);
+                self.barrier.adaptive.filter.clear();
+                self.barrier
+                    .adaptive
+                    .filter
+                    .push((self.cur.f, self.res.theta));
                 return;
             }
             return;
@@ -76,17 +82,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let mu_lower = (s.tol.min(s.compl_inf_tol) / (kappa_eps + 1.0)).max(s.mu_min);
         loop {
             let s = &self.settings;
-            let solved = self.res.emu <= kappa_eps * self.mu;
-            if !(solved || self.tiny_step) || self.mu <= mu_lower {
+            let solved = self.res.emu <= kappa_eps * self.barrier.mu;
+            if !(solved || self.ls.tiny_step) || self.barrier.mu <= mu_lower {
                 break;
             }
             let new_mu = mu_lower.max(
-                (s.mu_linear_decrease_factor * self.mu)
-                    .min(self.mu.powf(s.mu_superlinear_decrease_power)),
+                (s.mu_linear_decrease_factor * self.barrier.mu)
+                    .min(self.barrier.mu.powf(s.mu_superlinear_decrease_power)),
             );
             let fast = s.mu_allow_fast_monotone_decrease;
-            self.tiny_step = false;
-            if new_mu >= self.mu {
+            self.ls.tiny_step = false;
+            if new_mu >= self.barrier.mu {
                 break;
             }
             self.set_mu(new_mu);
@@ -99,11 +105,11 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
 
     /// Sets μ, τ and resets the line-search filter.
     pub(crate) fn set_mu(&mut self, mu: f64) {
-        if mu != self.mu {
-            self.mu = mu;
-            self.filter.clear();
+        if mu != self.barrier.mu {
+            self.barrier.mu = mu;
+            self.ls.filter.clear();
         }
-        self.tau = self.settings.tau_min.max(1.0 - self.mu);
+        self.barrier.tau = self.settings.tau_min.max(1.0 - self.barrier.mu);
     }
 
     /// The globalization test of free mode.
@@ -113,9 +119,14 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             AdaptiveMuGlobalization::NeverMonotoneMode => true,
             AdaptiveMuGlobalization::KktError => {
                 let e = self.res.e0;
-                let reference = self.mu_state.refs.iter().fold(0.0f64, |m, v| m.max(*v));
+                let reference = self
+                    .barrier
+                    .adaptive
+                    .refs
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max(*v));
                 if e <= s.adaptive_mu_kkterror_red_fact * reference {
-                    let refs = &mut self.mu_state.refs;
+                    let refs = &mut self.barrier.adaptive.refs;
                     refs.push(e);
                     if refs.len() > s.adaptive_mu_kkterror_red_iters.max(1) {
                         refs.remove(0);
@@ -126,18 +137,20 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 }
             }
             AdaptiveMuGlobalization::ObjConstrFilter => {
-                let (f, theta) = (self.f, self.res.theta);
+                let (f, theta) = (self.cur.f, self.res.theta);
                 let margin = s.filter_margin_fact * s.filter_max_margin.min(self.res.e0);
                 let ok = self
-                    .mu_state
+                    .barrier
+                    .adaptive
                     .filter
                     .iter()
                     .all(|&(fi, ti)| f <= fi - margin || theta <= ti - margin);
                 if ok {
-                    self.mu_state
+                    self.barrier
+                        .adaptive
                         .filter
                         .retain(|&(fi, ti)| !(fi >= f && ti >= theta));
-                    self.mu_state.filter.push((f, theta));
+                    self.barrier.adaptive.filter.push((f, theta));
                 }
                 ok
             }
@@ -146,7 +159,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
 
     /// Whether μ is to be chosen by the oracle in this iteration.
     pub(crate) fn oracle_pending(&self) -> bool {
-        self.settings.mu_strategy == MuStrategy::Adaptive && self.mu_state.free_mode
+        self.settings.mu_strategy == MuStrategy::Adaptive && self.barrier.adaptive.free_mode
     }
 
     /// The oracle: needs the factorized KKT matrix. Sets μ.
@@ -154,13 +167,13 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let st = &self.st;
         let nb = st.lower.len() + st.upper.len();
         let s = &self.settings;
-        let mu_max = self.mu_state.mu_max.max(s.mu_min);
+        let mu_max = self.barrier.adaptive.mu_max.max(s.mu_min);
         if nb == 0 {
             let mu = s.mu_min;
             self.set_mu(mu);
             return;
         }
-        let avg = average_complementarity(st, &self.cur);
+        let avg = average_complementarity(st, &self.cur.iterate);
         let sigma = match s.mu_oracle {
             MuOracle::Probing => {
                 // affine-scaling step (μ = 0)
@@ -168,35 +181,42 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 let st = &self.st;
                 if self
                     .kkt
-                    .solve(st, &self.rhs_w, &self.rhs_y, &mut self.dw, &mut self.dy)
+                    .solve(
+                        st,
+                        &self.work.rhs_w,
+                        &self.work.rhs_y,
+                        &mut self.dir.dw,
+                        &mut self.dir.dy,
+                    )
                     .is_err()
                 {
                     1.0
                 } else {
                     bound_multiplier_step(
                         st,
-                        &self.cur,
-                        &self.dw,
+                        &self.cur.iterate,
+                        &self.dir.dw,
                         0.0,
-                        &mut self.dzl,
-                        &mut self.dzu,
+                        &mut self.dir.dzl,
+                        &mut self.dir.dzu,
                     );
-                    let ap = primal_fraction_to_boundary(st, &self.cur.w, &self.dw, 1.0);
+                    let ap =
+                        primal_fraction_to_boundary(st, &self.cur.iterate.w, &self.dir.dw, 1.0);
                     let ad = dual_fraction_to_boundary(
-                        &self.cur.zl,
-                        &self.dzl,
-                        &self.cur.zu,
-                        &self.dzu,
+                        &self.cur.iterate.zl,
+                        &self.dir.dzl,
+                        &self.cur.iterate.zu,
+                        &self.dir.dzu,
                         1.0,
                     );
                     let mut sum = 0.0;
                     for (k, &i) in st.lower.iter().enumerate() {
-                        sum += (self.cur.w[i] + ap * self.dw[i] - st.w_l[i])
-                            * (self.cur.zl[k] + ad * self.dzl[k]);
+                        sum += (self.cur.iterate.w[i] + ap * self.dir.dw[i] - st.w_l[i])
+                            * (self.cur.iterate.zl[k] + ad * self.dir.dzl[k]);
                     }
                     for (k, &i) in st.upper.iter().enumerate() {
-                        sum += (st.w_u[i] - self.cur.w[i] - ap * self.dw[i])
-                            * (self.cur.zu[k] + ad * self.dzu[k]);
+                        sum += (st.w_u[i] - self.cur.iterate.w[i] - ap * self.dir.dw[i])
+                            * (self.cur.iterate.zu[k] + ad * self.dir.dzu[k]);
                     }
                     let mu_aff = sum / nb as f64;
                     (mu_aff / avg).powi(3)
@@ -205,10 +225,10 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             MuOracle::Loqo => {
                 let mut min_c = f64::INFINITY;
                 for (k, &i) in st.lower.iter().enumerate() {
-                    min_c = min_c.min((self.cur.w[i] - st.w_l[i]) * self.cur.zl[k]);
+                    min_c = min_c.min((self.cur.iterate.w[i] - st.w_l[i]) * self.cur.iterate.zl[k]);
                 }
                 for (k, &i) in st.upper.iter().enumerate() {
-                    min_c = min_c.min((st.w_u[i] - self.cur.w[i]) * self.cur.zu[k]);
+                    min_c = min_c.min((st.w_u[i] - self.cur.iterate.w[i]) * self.cur.iterate.zu[k]);
                 }
                 let xi = (min_c / avg).clamp(1e-300, 1.0);
                 0.1 * (0.05 * (1.0 - xi) / xi).min(2.0).powi(3)

@@ -1,4 +1,4 @@
-//! Step 3: the search direction. Evaluates the Hessian, forms Σ, factors the KKT
+//! the search direction. Evaluates the Hessian, forms Σ, factors the KKT
 //! matrix with inertia correction, lets the adaptive oracle choose μ, and solves
 //! for `(dw, dy)`; `dz` follows from the primal step.
 
@@ -14,19 +14,24 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let n = self.st.n;
         if self
             .nlp
-            .hess(&self.cur.w[..n], 1.0, &self.cur.y, &mut self.hess)
+            .hess(
+                &self.cur.iterate.w[..n],
+                1.0,
+                &self.cur.iterate.y,
+                &mut self.cur.hess,
+            )
             .is_err()
         {
             return Err(SolveStatus::EvaluationError);
         }
-        compute_sigma(&self.st, &self.cur, &mut self.kkt.sigma);
+        compute_sigma(&self.st, &self.cur.iterate, &mut self.kkt.sigma);
         if self
             .kkt
             .factor_with_inertia_correction(
                 &self.st,
-                &self.hess,
-                &self.jac,
-                self.mu,
+                &self.cur.hess,
+                &self.cur.jac,
+                self.barrier.mu,
                 &self.settings,
             )
             .is_err()
@@ -36,27 +41,46 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if self.oracle_pending() {
             self.choose_mu_by_oracle();
         }
-        self.assemble_rhs(self.mu);
-        if self
-            .kkt
-            .solve(
-                &self.st,
-                &self.rhs_w,
-                &self.rhs_y,
-                &mut self.dw,
-                &mut self.dy,
-            )
-            .is_err()
-        {
-            return Ok(false);
+        self.assemble_rhs(self.barrier.mu);
+        loop {
+            if self
+                .kkt
+                .solve(
+                    &self.st,
+                    &self.work.rhs_w,
+                    &self.work.rhs_y,
+                    &mut self.dir.dw,
+                    &mut self.dir.dy,
+                )
+                .is_err()
+            {
+                return Ok(false);
+            }
+            // a refined residual this large: the matrix is numerically singular
+            if !(self.kkt.residual_ratio > self.settings.residual_ratio_singular) {
+                break;
+            }
+            if self
+                .kkt
+                .refactor_as_singular(
+                    &self.st,
+                    &self.cur.hess,
+                    &self.cur.jac,
+                    self.barrier.mu,
+                    &self.settings,
+                )
+                .is_err()
+            {
+                return Ok(false);
+            }
         }
         bound_multiplier_step(
             &self.st,
-            &self.cur,
-            &self.dw,
-            self.mu,
-            &mut self.dzl,
-            &mut self.dzu,
+            &self.cur.iterate,
+            &self.dir.dw,
+            self.barrier.mu,
+            &mut self.dir.dzl,
+            &mut self.dir.dzu,
         );
         Ok(true)
     }
@@ -66,18 +90,20 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let st = &self.st;
         let kd = self.settings.kappa_d * mu;
         for i in 0..st.nw {
-            self.rhs_w[i] = -self.r_d[i];
+            self.work.rhs_w[i] = -self.work.lagrangian_gradient[i];
         }
         for (k, &i) in st.lower.iter().enumerate() {
-            let d = self.cur.w[i] - st.w_l[i];
-            self.rhs_w[i] += -self.cur.zl[k] + mu / d - if st.lower_only[k] { kd } else { 0.0 };
+            let d = self.cur.iterate.w[i] - st.w_l[i];
+            self.work.rhs_w[i] +=
+                -self.cur.iterate.zl[k] + mu / d - if st.lower_only[k] { kd } else { 0.0 };
         }
         for (k, &i) in st.upper.iter().enumerate() {
-            let d = st.w_u[i] - self.cur.w[i];
-            self.rhs_w[i] += self.cur.zu[k] - mu / d + if st.upper_only[k] { kd } else { 0.0 };
+            let d = st.w_u[i] - self.cur.iterate.w[i];
+            self.work.rhs_w[i] +=
+                self.cur.iterate.zu[k] - mu / d + if st.upper_only[k] { kd } else { 0.0 };
         }
         for j in 0..st.m {
-            self.rhs_y[j] = -self.c[j];
+            self.work.rhs_y[j] = -self.cur.c[j];
         }
     }
 }

@@ -28,7 +28,7 @@ pub(crate) fn push_into_bounds(v: f64, l: f64, u: f64, k1: f64, k2: f64) -> f64 
 }
 
 impl<'a, P: NlpProblem> Solver<'a, P> {
-    /// Everything before iteration 0. Errors are final statuses.
+    /// everything before iteration 0. Errors are final statuses.
     pub(crate) fn initialize(&mut self) -> Result<(), SolveStatus> {
         let n = self.st.n;
         let warm = self.settings.warm_start_init_point;
@@ -52,7 +52,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             .collect();
         self.nlp.invalidate();
         if let Err(e) = self.compute_scaling(&x) {
-            self.logger
+            self.out
+                .logger
                 .write(1, &format!("evaluation error at the start point: {e}\n"));
             return Err(SolveStatus::EvaluationError);
         }
@@ -65,26 +66,26 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 x[i] = push_into_bounds(x[i], st.w_l[i], st.w_u[i], k1, k2);
             }
         }
-        self.cur = Iterate::zeros(st);
-        self.trial = Iterate::zeros(st);
-        self.best = Iterate::zeros(st);
-        self.best_valid = false;
-        self.best_error = f64::INFINITY;
-        self.dzl = vec![0.0; st.lower.len()];
-        self.dzu = vec![0.0; st.upper.len()];
+        self.cur.reset_iterate(st);
+        self.trial.reset_iterate(st);
+        self.best.iterate = Iterate::zeros(st);
+        self.best.valid = false;
+        self.best.error = f64::INFINITY;
+        self.dir.size_bound_steps(st);
         self.kkt.sigma.iter_mut().for_each(|v| *v = 0.0);
         self.kkt.delta_w_last = 0.0;
         self.kkt.perturbed_streak = 0;
-        self.cur.w[..n].copy_from_slice(&x);
+        self.cur.iterate.w[..n].copy_from_slice(&x);
         // first evaluation
         let ok = self.nlp.f(&x).and_then(|f| {
-            self.f = f;
-            self.nlp.g(&x, &mut self.g)?;
-            self.nlp.grad(&x, &mut self.grad)?;
-            self.nlp.jac(&x, &self.st.jac_rows, &mut self.jac)
+            self.cur.f = f;
+            self.nlp.g(&x, &mut self.cur.g)?;
+            self.nlp.grad(&x, &mut self.cur.grad)?;
+            self.nlp.jac(&x, &self.st.jac_rows, &mut self.cur.jac)
         });
         if let Err(e) = ok {
-            self.logger
+            self.out
+                .logger
                 .write(1, &format!("evaluation error at the start point: {e}\n"));
             return Err(SolveStatus::EvaluationError);
         }
@@ -103,91 +104,96 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         };
         for (k, &j) in st.slack_row.iter().enumerate() {
             let i = n + k;
-            self.cur.w[i] = push_into_bounds(self.g[j], st.w_l[i], st.w_u[i], sk1, sk2);
+            self.cur.iterate.w[i] = push_into_bounds(self.cur.g[j], st.w_l[i], st.w_u[i], sk1, sk2);
         }
         // bound multipliers and λ
         let z0 = self.settings.bound_mult_init_val;
-        self.cur.zl.iter_mut().for_each(|v| *v = z0);
-        self.cur.zu.iter_mut().for_each(|v| *v = z0);
+        self.cur.iterate.zl.iter_mut().for_each(|v| *v = z0);
+        self.cur.iterate.zu.iter_mut().for_each(|v| *v = z0);
         let mut have_y = false;
         if warm {
             have_y = self.warm_start_multipliers();
         }
         if !have_y {
-            self.least_squares_multipliers();
+            self.least_squares_multipliers(self.settings.constr_mult_init_max);
         }
         self.st
-            .constraint_residual(&self.cur.w, &self.g, &mut self.c);
+            .constraint_residual(&self.cur.iterate.w, &self.cur.g, &mut self.cur.c);
         // barrier parameter and filter
-        self.mu = self.settings.mu_init;
-        self.tau = self.settings.tau_min.max(1.0 - self.mu);
-        let theta0 = self.c.iter().map(|v| v.abs()).sum::<f64>();
-        self.theta_max = self.settings.theta_max_fact * theta0.max(1.0);
-        self.theta_min = self.settings.theta_min_fact * theta0.max(1.0);
-        self.filter.clear();
+        self.barrier.mu = self.settings.mu_init;
+        self.barrier.tau = self.settings.tau_min.max(1.0 - self.barrier.mu);
+        let theta0 = self.cur.c.iter().map(|v| v.abs()).sum::<f64>();
+        self.ls.theta_max = self.settings.theta_max_fact * theta0.max(1.0);
+        self.ls.theta_min = self.settings.theta_min_fact * theta0.max(1.0);
+        self.ls.filter.clear();
         self.iter = 0;
-        self.acceptable_count = 0;
-        self.tiny_step = false;
-        self.tiny_count = 0;
-        self.last_record = super::empty_record();
-        self.history.clear();
-        self.mu_state = Default::default();
-        self.mu_state.mu_max = if self.settings.mu_max_fact > 0.0 {
-            (self.settings.mu_max_fact * average_complementarity(&self.st, &self.cur).max(self.mu))
-                .min(self.settings.mu_max)
+        self.acceptable = Default::default();
+        self.ls.tiny_step = false;
+        self.ls.tiny_count = 0;
+        self.ls.last_rejection_by_filter = false;
+        self.ls.successive_filter_rejections = 0;
+        self.ls.filter_resets = 0;
+        self.out.last_record = super::state::empty_record();
+        self.out.history.clear();
+        self.barrier.adaptive = Default::default();
+        self.barrier.adaptive.mu_max = if self.settings.mu_max_fact > 0.0 {
+            (self.settings.mu_max_fact
+                * average_complementarity(&self.st, &self.cur.iterate).max(self.barrier.mu))
+            .min(self.settings.mu_max)
         } else {
             self.settings.mu_max
         };
         Ok(())
     }
 
-    /// λ₀ from `min ‖∇f + Jᵀλ − z‖²` (the augmented system with an identity block),
-    /// discarded if larger than `constr_mult_init_max`.
-    pub(crate) fn least_squares_multipliers(&mut self) {
+    /// λ from `min ‖∇f + Jᵀλ − z‖²` (the augmented system with an identity block),
+    /// set to zero if larger than `threshold` in ∞-norm (`constr_mult_init_max` for
+    /// λ₀, `constr_mult_reset_threshold` after restoration).
+    pub(crate) fn least_squares_multipliers(&mut self, threshold: f64) {
         let st = &self.st;
         let n = st.n;
-        self.cur.y.iter_mut().for_each(|v| *v = 0.0);
-        if st.n_constraining_rows() == 0 || self.settings.constr_mult_init_max <= 0.0 {
+        self.cur.iterate.y.iter_mut().for_each(|v| *v = 0.0);
+        if st.n_constraining_rows() == 0 || threshold <= 0.0 {
             return;
         }
         if self
             .kkt
-            .factor_least_squares(st, &self.jac, &self.settings)
+            .factor_least_squares(st, &self.cur.jac, &self.settings)
             .is_err()
         {
             return;
         }
         // rhs_w = −(∇f_w − z_l + z_u), rhs_y = 0
         for i in 0..st.nw {
-            self.rhs_w[i] = if i < n { -self.grad[i] } else { 0.0 };
+            self.work.rhs_w[i] = if i < n { -self.cur.grad[i] } else { 0.0 };
         }
         for (k, &i) in st.lower.iter().enumerate() {
-            self.rhs_w[i] += self.cur.zl[k];
+            self.work.rhs_w[i] += self.cur.iterate.zl[k];
         }
         for (k, &i) in st.upper.iter().enumerate() {
-            self.rhs_w[i] -= self.cur.zu[k];
+            self.work.rhs_w[i] -= self.cur.iterate.zu[k];
         }
-        self.rhs_y.iter_mut().for_each(|v| *v = 0.0);
+        self.work.rhs_y.iter_mut().for_each(|v| *v = 0.0);
         let st = &self.st;
         if self
             .kkt
             .solve(
                 st,
-                &self.rhs_w,
-                &self.rhs_y,
-                &mut self.work_w,
-                &mut self.work_y,
+                &self.work.rhs_w,
+                &self.work.rhs_y,
+                &mut self.work.scratch_w,
+                &mut self.work.scratch_y,
             )
             .is_err()
         {
             return;
         }
-        if inf_norm(&self.work_y) <= self.settings.constr_mult_init_max {
+        if inf_norm(&self.work.scratch_y) <= threshold {
             for j in 0..st.m {
-                self.cur.y[j] = if st.row_kind[j] == RowKind::Free {
+                self.cur.iterate.y[j] = if st.row_kind[j] == RowKind::Free {
                     0.0
                 } else {
-                    self.work_y[j]
+                    self.work.scratch_y[j]
                 };
             }
         }
@@ -216,26 +222,26 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let push = self.settings.warm_start_mult_bound_push;
         let cap = self.settings.warm_start_mult_init_max;
         for j in 0..m {
-            self.cur.y[j] = (im.lambda[j] * sf / self.nlp.con_scale[j]).clamp(-cap, cap);
+            self.cur.iterate.y[j] = (im.lambda[j] * sf / self.nlp.con_scale[j]).clamp(-cap, cap);
             if st.row_kind[j] == RowKind::Free {
-                self.cur.y[j] = 0.0;
+                self.cur.iterate.y[j] = 0.0;
             }
         }
         for (k, &i) in st.lower.iter().enumerate() {
             let v = if i < n {
                 im.z_l[i] * sf
             } else {
-                -self.cur.y[st.slack_row[i - n]]
+                -self.cur.iterate.y[st.slack_row[i - n]]
             };
-            self.cur.zl[k] = v.max(push).min(cap);
+            self.cur.iterate.zl[k] = v.max(push).min(cap);
         }
         for (k, &i) in st.upper.iter().enumerate() {
             let v = if i < n {
                 im.z_u[i] * sf
             } else {
-                self.cur.y[st.slack_row[i - n]]
+                self.cur.iterate.y[st.slack_row[i - n]]
             };
-            self.cur.zu[k] = v.max(push).min(cap);
+            self.cur.iterate.zu[k] = v.max(push).min(cap);
         }
         true
     }

@@ -77,6 +77,8 @@ pub(crate) struct Kkt {
     pub n_factorizations: usize,
     /// Whether the last factorization is usable.
     pub factored: bool,
+    /// Residual ratio of the last solve after iterative refinement.
+    pub residual_ratio: f64,
 }
 
 impl Kkt {
@@ -148,6 +150,7 @@ impl Kkt {
             time: Duration::ZERO,
             n_factorizations: 0,
             factored: false,
+            residual_ratio: 0.0,
         })
     }
 
@@ -304,6 +307,38 @@ impl Kkt {
         }
     }
 
+    /// Treats the factored matrix as singular although its inertia was right (the
+    /// refined solve missed `residual_ratio_singular`): raises δc at the first such
+    /// call, moves δw to the next value of Algorithm IC's sequence and factors again
+    /// until the inertia is `(n, m, 0)`. An error past `max_hessian_perturbation`.
+    pub(crate) fn refactor_as_singular(
+        &mut self,
+        st: &Structure,
+        hess: &[f64],
+        jac: &[f64],
+        mu: f64,
+        settings: &Settings,
+    ) -> Result<(), StepFailure> {
+        self.factored = false;
+        let mut singular_seen = self.delta_c_target > 0.0;
+        let singular = crate::linalg::Inertia {
+            positive: 0,
+            negative: 0,
+            zero: 1,
+        };
+        self.after_failed_trial(&singular, &mut singular_seen, mu, settings)?;
+        loop {
+            let inertia = self
+                .factor_once(st, Some(hess), jac)
+                .map_err(StepFailure::Linear)?;
+            if self.is_correct(&inertia) {
+                self.accept_inertia();
+                return Ok(());
+            }
+            self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
+        }
+    }
+
     /// After a trial with the wrong inertia: δc is raised at the first singular
     /// matrix, and δw moves to the next value of the sequence (an error past
     /// `max_hessian_perturbation`).
@@ -403,7 +438,7 @@ impl Kkt {
                 }
                 Ok(())
             };
-            refine_operator(
+            let outcome = refine_operator(
                 &mut *self.solver,
                 residual,
                 k_norm,
@@ -412,10 +447,10 @@ impl Kkt {
                 &self.refine_settings,
                 &mut self.scratch,
             )?;
-            Ok(())
+            Ok(outcome.residual_ratio)
         })();
         self.time += t.elapsed();
-        r?;
+        self.residual_ratio = r?;
         dw[..n].copy_from_slice(&self.sol[..n]);
         for j in 0..st.m {
             dy[j] = self.sol[n + j];

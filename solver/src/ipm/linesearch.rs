@@ -1,14 +1,14 @@
-//! Step 4: the filter line search (Wächter & Biegler §2.3–2.4 and §3.2–3.3):
+//! the filter line search (Wächter & Biegler §2.3–2.4 and §3.2–3.3):
 //! backtracking from the fraction-to-the-boundary step, the switching condition,
 //! Armijo on the barrier objective for f-type steps, sufficient decrease of θ or φ
 //! otherwise, acceptance by the filter, second-order corrections, tiny steps and
 //! back-off on evaluation errors.
 
-use super::iterate::Iterate;
 use super::iterate::{
     add_barrier_gradient, barrier_value, bound_multiplier_step, dual_fraction_to_boundary,
     inf_norm, one_norm, primal_fraction_to_boundary, safeguard_bound_multipliers,
 };
+use super::state::StepReference;
 use super::Solver;
 use crate::log::StepTag;
 use crate::problem::NlpProblem;
@@ -43,53 +43,20 @@ pub(crate) enum LineSearchOutcome {
     NeedRestoration,
 }
 
-/// The watchdog (Chamberlain et al.; Ipopt's `watchdog_shortened_iter_trigger`): after
-/// a run of shortened steps, full steps are taken without the filter for up to
-/// `watchdog_trial_iter_max` iterations; if none of them is acceptable to the point
-/// stored here, the solver returns to it and backtracks along its direction.
-#[derive(Clone, Debug)]
-pub(crate) struct Watchdog {
-    cur: Iterate,
-    f: f64,
-    g: Vec<f64>,
-    c: Vec<f64>,
-    grad: Vec<f64>,
-    jac: Vec<f64>,
-    dw: Vec<f64>,
-    dy: Vec<f64>,
-    dzl: Vec<f64>,
-    dzu: Vec<f64>,
-    reference: Reference,
-    alpha_max: f64,
-    alpha_z: f64,
-    mu: f64,
-    /// Full steps taken (and not acceptable) since the start.
-    trials: usize,
-}
-
-/// Data of the current point that every trial is compared with.
-#[derive(Clone, Copy, Debug)]
-struct Reference {
-    theta: f64,
-    phi: f64,
-    /// ∇φᵀ dw.
-    gd: f64,
-}
-
 impl<'a, P: NlpProblem> Solver<'a, P> {
-    /// Evaluates f and g at `self.trial.w`; `false` on an evaluation error.
+    /// Evaluates f and g at `self.trial.iterate.w`; `false` on an evaluation error.
     fn evaluate_trial(&mut self) -> bool {
         let n = self.st.n;
-        let x = &self.trial.w[..n];
+        let x = &self.trial.iterate.w[..n];
         match self.nlp.f(x) {
-            Ok(f) => self.f_t = f,
+            Ok(f) => self.trial.f = f,
             Err(_) => return false,
         }
-        if self.nlp.g(x, &mut self.g_t).is_err() {
+        if self.nlp.g(x, &mut self.trial.g).is_err() {
             return false;
         }
         self.st
-            .constraint_residual(&self.trial.w, &self.g_t, &mut self.c_t);
+            .constraint_residual(&self.trial.iterate.w, &self.trial.g, &mut self.trial.c);
         true
     }
 
@@ -101,9 +68,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// switching condition holds and θ ≤ θ_min, sufficient decrease of θ or φ
     /// otherwise. The filter update does not: a point accepted by sufficient decrease
     /// whose step also satisfies switching and Armijo leaves the filter unchanged.
-    fn trial_acceptable(&self, alpha: f64, theta: f64, phi: f64, r: &Reference) -> Option<bool> {
+    ///
+    /// Records whether a rejection is the filter's (for the filter-reset heuristic).
+    fn trial_acceptable(
+        &mut self,
+        alpha: f64,
+        theta: f64,
+        phi: f64,
+        r: &StepReference,
+    ) -> Option<bool> {
         let s = &self.settings;
-        if !theta.is_finite() || !phi.is_finite() || theta > self.theta_max {
+        if !theta.is_finite() || !phi.is_finite() || theta > self.ls.theta_max {
             return None;
         }
         if phi > r.phi {
@@ -116,7 +91,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             r.gd < 0.0 && alpha * (-r.gd).powf(s.s_phi) > s.delta * r.theta.powf(s.s_theta);
         // Armijo on φ, with Ipopt's round-off allowance (Compare_le: 10 ε |reference|)
         let armijo = phi - (r.phi + s.eta_phi * alpha * r.gd) <= 10.0 * f64::EPSILON * r.phi.abs();
-        let ok = if switching && r.theta <= self.theta_min {
+        let ok = if switching && r.theta <= self.ls.theta_min {
             armijo
         } else {
             let eps_phi = 10.0 * f64::EPSILON * r.phi.abs();
@@ -124,18 +99,23 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             theta <= (1.0 - s.gamma_theta) * r.theta + eps_theta
                 || phi <= r.phi - s.gamma_phi * r.theta + eps_phi
         };
-        if !ok || !self.filter.acceptable(theta, phi) {
+        if !ok {
+            self.ls.last_rejection_by_filter = false;
+            return None;
+        }
+        if !self.ls.filter.acceptable(theta, phi) {
+            self.ls.last_rejection_by_filter = true;
             return None;
         }
         Some(switching && armijo)
     }
 
     /// α_min of the paper (eq. 23) with the safety factor γ_α.
-    fn minimal_step(&self, r: &Reference) -> f64 {
+    fn minimal_step(&self, r: &StepReference) -> f64 {
         let s = &self.settings;
         let a = if r.gd < 0.0 {
             let base = s.gamma_theta.min(s.gamma_phi * r.theta / (-r.gd));
-            if r.theta <= self.theta_min {
+            if r.theta <= self.ls.theta_min {
                 base.min(s.delta * r.theta.powf(s.s_theta) / (-r.gd).powf(s.s_phi))
             } else {
                 base
@@ -146,37 +126,59 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         s.alpha_min_frac * a
     }
 
-    /// Step 4: backtracking line search along `(dw, dy, dz)`.
+    /// backtracking line search along `(dw, dy, dz)` (A-6 and A-7 in
+    /// [`Solver::accept_trial`]).
     pub(crate) fn line_search(&mut self) -> LineSearchOutcome {
+        self.filter_reset_heuristic();
         let st = &self.st;
         let n = st.n;
         let kd = self.settings.kappa_d;
         // ∇φᵀ dw
-        self.work_w[..n].copy_from_slice(&self.grad);
-        self.work_w[n..].iter_mut().for_each(|v| *v = 0.0);
-        add_barrier_gradient(st, &self.cur.w, self.mu, kd, &mut self.work_w);
-        let gd: f64 = self.work_w.iter().zip(&self.dw).map(|(a, b)| a * b).sum();
-        let r = Reference {
+        self.work.scratch_w[..n].copy_from_slice(&self.cur.grad);
+        self.work.scratch_w[n..].iter_mut().for_each(|v| *v = 0.0);
+        add_barrier_gradient(
+            st,
+            &self.cur.iterate.w,
+            self.barrier.mu,
+            kd,
+            &mut self.work.scratch_w,
+        );
+        let gd: f64 = self
+            .work
+            .scratch_w
+            .iter()
+            .zip(&self.dir.dw)
+            .map(|(a, b)| a * b)
+            .sum();
+        // the reference values and the largest step α_max (eq. 15)
+        let r = StepReference {
             theta: self.res.theta,
-            phi: barrier_value(st, &self.cur.w, self.f, self.mu, kd),
+            phi: barrier_value(st, &self.cur.iterate.w, self.cur.f, self.barrier.mu, kd),
             gd,
         };
-        let alpha_max = primal_fraction_to_boundary(st, &self.cur.w, &self.dw, self.tau);
-        let alpha_z =
-            dual_fraction_to_boundary(&self.cur.zl, &self.dzl, &self.cur.zu, &self.dzu, self.tau);
+        let alpha_max =
+            primal_fraction_to_boundary(st, &self.cur.iterate.w, &self.dir.dw, self.barrier.tau);
+        let alpha_z = dual_fraction_to_boundary(
+            &self.cur.iterate.zl,
+            &self.dir.dzl,
+            &self.cur.iterate.zu,
+            &self.dir.dzu,
+            self.barrier.tau,
+        );
 
         // tiny step: accept without line search
         let rel = self
+            .dir
             .dw
             .iter()
-            .zip(&self.cur.w)
+            .zip(&self.cur.iterate.w)
             .fold(0.0f64, |m, (d, w)| m.max(d.abs() / (1.0 + w.abs())));
         let tiny = rel < self.settings.tiny_step_tol;
-        self.tiny_count = if tiny { self.tiny_count + 1 } else { 0 };
+        self.ls.tiny_count = if tiny { self.ls.tiny_count + 1 } else { 0 };
         if tiny || self.settings.accept_every_trial_step {
             self.set_trial(alpha_max, false);
             if self.evaluate_trial() {
-                self.tiny_step = tiny;
+                self.ls.tiny_step = tiny;
                 let tag = if tiny {
                     StepTag::Tiny
                 } else {
@@ -190,37 +192,21 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
         }
 
-        if self.is_restoration {
-            self.watchdog = None;
-        } else if self.watchdog.as_ref().is_some_and(|wd| wd.mu != self.mu) {
+        if self.role.is_restoration {
+            self.ls.watchdog.active = false;
+        } else if self.ls.watchdog.active && self.ls.watchdog.mu != self.barrier.mu {
             // the barrier problem changed: the stored reference no longer applies
-            self.watchdog = None;
-            self.shortened_count = 0;
+            self.ls.watchdog.active = false;
+            self.ls.shortened_count = 0;
         }
-        if self.watchdog.is_none()
-            && !self.is_restoration
+        if !self.ls.watchdog.active
+            && !self.role.is_restoration
             && self.settings.watchdog_shortened_iter_trigger > 0
-            && self.shortened_count >= self.settings.watchdog_shortened_iter_trigger
+            && self.ls.shortened_count >= self.settings.watchdog_shortened_iter_trigger
         {
-            self.watchdog = Some(Box::new(Watchdog {
-                cur: self.cur.clone(),
-                f: self.f,
-                g: self.g.clone(),
-                c: self.c.clone(),
-                grad: self.grad.clone(),
-                jac: self.jac.clone(),
-                dw: self.dw.clone(),
-                dy: self.dy.clone(),
-                dzl: self.dzl.clone(),
-                dzu: self.dzu.clone(),
-                reference: r,
-                alpha_max,
-                alpha_z,
-                mu: self.mu,
-                trials: 0,
-            }));
+            self.start_watchdog(r, alpha_max, alpha_z);
         }
-        if self.watchdog.is_some() {
+        if self.ls.watchdog.active {
             return self.watchdog_step(&r, alpha_max, alpha_z);
         }
         self.backtrack(&r, alpha_max, alpha_z, false)
@@ -231,7 +217,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// correction then).
     fn backtrack(
         &mut self,
-        r: &Reference,
+        r: &StepReference,
         alpha_max: f64,
         alpha_z: f64,
         skip_first: bool,
@@ -248,6 +234,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             if alpha < alpha_min || alpha < 1e-300 {
                 return LineSearchOutcome::NeedRestoration;
             }
+            // the trial point
             trials += 1;
             self.set_trial(alpha, false);
             if !self.evaluate_trial() {
@@ -255,30 +242,39 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 alpha *= self.settings.alpha_red_factor;
                 continue;
             }
-            let theta_t = one_norm(&self.c_t);
-            let phi_t = barrier_value(&self.st, &self.trial.w, self.f_t, self.mu, kd);
+            // acceptable to the filter, sufficient decrease
+            let theta_t = one_norm(&self.trial.c);
+            let phi_t = barrier_value(
+                &self.st,
+                &self.trial.iterate.w,
+                self.trial.f,
+                self.barrier.mu,
+                kd,
+            );
             if let Some(f_type) = self.trial_acceptable(alpha, theta_t, phi_t, r) {
                 let tag = if f_type {
                     StepTag::FType
                 } else {
                     StepTag::HType
                 };
-                self.shortened_count = if alpha < alpha_max {
-                    self.shortened_count + 1
+                self.ls.shortened_count = if alpha < alpha_max {
+                    self.ls.shortened_count + 1
                 } else {
                     0
                 };
                 self.accept_trial(alpha, alpha_z, f_type, false, tag, trials, r);
                 return LineSearchOutcome::Accepted;
             }
+            // second-order corrections after a rejected full step
             if trials == 1
                 && theta_t >= r.theta
                 && self.settings.max_soc > 0
                 && self.second_order_correction(alpha, theta_t, r, trials)
             {
-                self.shortened_count = 0;
+                self.ls.shortened_count = 0;
                 return LineSearchOutcome::Accepted;
             }
+            // the next trial step size
             alpha *= self.settings.alpha_red_factor;
         }
     }
@@ -288,19 +284,28 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// step is taken provisionally (no filter update), or, after
     /// `watchdog_trial_iter_max` such steps, the solver returns to the stored point
     /// and backtracks along the stored direction.
-    fn watchdog_step(&mut self, r: &Reference, alpha_max: f64, alpha_z: f64) -> LineSearchOutcome {
+    fn watchdog_step(
+        &mut self,
+        r: &StepReference,
+        alpha_max: f64,
+        alpha_z: f64,
+    ) -> LineSearchOutcome {
         let kd = self.settings.kappa_d;
-        let Some(wd_ref) = self.watchdog.as_ref().map(|wd| wd.reference) else {
-            return self.backtrack(r, alpha_max, alpha_z, false);
-        };
+        let wd_ref = self.ls.watchdog.reference;
         self.set_trial(alpha_max, false);
         let evaluated = self.evaluate_trial();
         if evaluated {
-            let theta_t = one_norm(&self.c_t);
-            let phi_t = barrier_value(&self.st, &self.trial.w, self.f_t, self.mu, kd);
+            let theta_t = one_norm(&self.trial.c);
+            let phi_t = barrier_value(
+                &self.st,
+                &self.trial.iterate.w,
+                self.trial.f,
+                self.barrier.mu,
+                kd,
+            );
             if let Some(f_type) = self.trial_acceptable(alpha_max, theta_t, phi_t, &wd_ref) {
-                self.watchdog = None;
-                self.shortened_count = 0;
+                self.ls.watchdog.active = false;
+                self.ls.shortened_count = 0;
                 let tag = if f_type {
                     StepTag::FType
                 } else {
@@ -310,41 +315,77 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 return LineSearchOutcome::Accepted;
             }
         }
-        let trials = match self.watchdog.as_mut() {
-            Some(wd) => {
-                wd.trials += 1;
-                wd.trials
-            }
-            None => 0,
-        };
-        if !evaluated || trials > self.settings.watchdog_trial_iter_max {
-            if let Some(wd) = self.watchdog.take() {
-                let wd = *wd;
-                self.cur = wd.cur;
-                self.f = wd.f;
-                self.g = wd.g;
-                self.c = wd.c;
-                self.grad = wd.grad;
-                self.jac = wd.jac;
-                self.dw = wd.dw;
-                self.dy = wd.dy;
-                self.dzl = wd.dzl;
-                self.dzu = wd.dzu;
-                self.nlp.invalidate();
-                self.shortened_count = 0;
-                return self.backtrack(&wd.reference, wd.alpha_max, wd.alpha_z, true);
-            }
-            return self.backtrack(r, alpha_max, alpha_z, false);
+        self.ls.watchdog.trials += 1;
+        if !evaluated || self.ls.watchdog.trials > self.settings.watchdog_trial_iter_max {
+            return self.return_to_watchdog_point();
         }
         // provisional full step: the filter is left as it is (f_type = true)
         self.accept_trial(alpha_max, alpha_z, true, false, StepTag::Watchdog, 1, r);
         LineSearchOutcome::Accepted
     }
 
+    /// Starts the watchdog at the current point: stores the point, its direction and
+    /// the reference values (copied into the watchdog's buffers).
+    fn start_watchdog(&mut self, reference: StepReference, alpha_max: f64, alpha_z: f64) {
+        let wd = &mut self.ls.watchdog;
+        wd.point.assign(&self.cur);
+        wd.direction.assign(&self.dir);
+        wd.reference = reference;
+        wd.alpha_max = alpha_max;
+        wd.alpha_z = alpha_z;
+        wd.mu = self.barrier.mu;
+        wd.trials = 0;
+        wd.active = true;
+    }
+
+    /// Ends the watchdog unsuccessfully: the stored point and direction become
+    /// current again (swapped, not copied) and the line search backtracks from the
+    /// first reduction of the stored step.
+    fn return_to_watchdog_point(&mut self) -> LineSearchOutcome {
+        let wd = &mut self.ls.watchdog;
+        wd.active = false;
+        std::mem::swap(&mut self.cur, &mut wd.point);
+        std::mem::swap(&mut self.dir, &mut wd.direction);
+        let (reference, alpha_max, alpha_z) = (wd.reference, wd.alpha_max, wd.alpha_z);
+        self.nlp.invalidate();
+        self.ls.shortened_count = 0;
+        self.backtrack(&reference, alpha_max, alpha_z, true)
+    }
+
+    /// The filter-reset heuristic (`max_filter_resets`, `filter_reset_trigger`), run
+    /// at the start of each line search: counts the successive iterations whose last
+    /// rejected trial point was rejected by the filter, and empties the filter when
+    /// the count reaches the trigger (at most `max_filter_resets` times per solve).
+    fn filter_reset_heuristic(&mut self) {
+        let s = &self.settings;
+        let ls = &mut self.ls;
+        if s.max_filter_resets == 0 || ls.filter_resets >= s.max_filter_resets {
+            return;
+        }
+        if ls.last_rejection_by_filter {
+            ls.successive_filter_rejections += 1;
+            if ls.successive_filter_rejections >= s.filter_reset_trigger {
+                ls.filter.clear();
+                ls.filter_resets += 1;
+                ls.successive_filter_rejections = 0;
+            }
+        } else {
+            ls.successive_filter_rejections = 0;
+        }
+        ls.last_rejection_by_filter = false;
+    }
+
     /// `trial.w = w + α dw` (or along the SOC direction).
     fn set_trial(&mut self, alpha: f64, soc: bool) {
-        let d = if soc { &self.dw_soc } else { &self.dw };
-        for ((t, w), dv) in self.trial.w.iter_mut().zip(&self.cur.w).zip(d) {
+        let d = if soc { &self.dir.dw_soc } else { &self.dir.dw };
+        for ((t, w), dv) in self
+            .trial
+            .iterate
+            .w
+            .iter_mut()
+            .zip(&self.cur.iterate.w)
+            .zip(d)
+        {
             *t = w + alpha * dv;
         }
     }
@@ -355,58 +396,68 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         &mut self,
         alpha: f64,
         theta_trial: f64,
-        r: &Reference,
+        r: &StepReference,
         trials: u32,
     ) -> bool {
         let kd = self.settings.kappa_d;
         let m = self.st.m;
         for j in 0..m {
-            self.c_soc[j] = alpha * self.c[j] + self.c_t[j];
+            self.dir.c_soc[j] = alpha * self.cur.c[j] + self.trial.c[j];
         }
         let mut theta_old = theta_trial;
         for _ in 0..self.settings.max_soc {
             for j in 0..m {
-                self.work_y[j] = -self.c_soc[j];
+                self.work.scratch_y[j] = -self.dir.c_soc[j];
             }
             if self
                 .kkt
                 .solve(
                     &self.st,
-                    &self.rhs_w,
-                    &self.work_y,
-                    &mut self.dw_soc,
-                    &mut self.dy_soc,
+                    &self.work.rhs_w,
+                    &self.work.scratch_y,
+                    &mut self.dir.dw_soc,
+                    &mut self.dir.dy_soc,
                 )
                 .is_err()
             {
                 return false;
             }
-            let alpha_soc =
-                primal_fraction_to_boundary(&self.st, &self.cur.w, &self.dw_soc, self.tau);
+            let alpha_soc = primal_fraction_to_boundary(
+                &self.st,
+                &self.cur.iterate.w,
+                &self.dir.dw_soc,
+                self.barrier.tau,
+            );
             self.set_trial(alpha_soc, true);
             if !self.evaluate_trial() {
                 return false;
             }
-            let theta_s = one_norm(&self.c_t);
-            let phi_s = barrier_value(&self.st, &self.trial.w, self.f_t, self.mu, kd);
+            let theta_s = one_norm(&self.trial.c);
+            let phi_s = barrier_value(
+                &self.st,
+                &self.trial.iterate.w,
+                self.trial.f,
+                self.barrier.mu,
+                kd,
+            );
             if let Some(f_type) = self.trial_acceptable(alpha, theta_s, phi_s, r) {
                 // the SOC direction replaces the step (and its multiplier steps)
-                std::mem::swap(&mut self.dw, &mut self.dw_soc);
-                std::mem::swap(&mut self.dy, &mut self.dy_soc);
+                std::mem::swap(&mut self.dir.dw, &mut self.dir.dw_soc);
+                std::mem::swap(&mut self.dir.dy, &mut self.dir.dy_soc);
                 bound_multiplier_step(
                     &self.st,
-                    &self.cur,
-                    &self.dw,
-                    self.mu,
-                    &mut self.dzl,
-                    &mut self.dzu,
+                    &self.cur.iterate,
+                    &self.dir.dw,
+                    self.barrier.mu,
+                    &mut self.dir.dzl,
+                    &mut self.dir.dzu,
                 );
                 let alpha_z = dual_fraction_to_boundary(
-                    &self.cur.zl,
-                    &self.dzl,
-                    &self.cur.zu,
-                    &self.dzu,
-                    self.tau,
+                    &self.cur.iterate.zl,
+                    &self.dir.dzl,
+                    &self.cur.iterate.zu,
+                    &self.dir.dzu,
+                    self.barrier.tau,
                 );
                 let tag = if f_type {
                     StepTag::FTypeSoc
@@ -421,14 +472,15 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
             theta_old = theta_s;
             for j in 0..m {
-                self.c_soc[j] = alpha_soc * self.c_soc[j] + self.c_t[j];
+                self.dir.c_soc[j] = alpha_soc * self.dir.c_soc[j] + self.trial.c[j];
             }
         }
         false
     }
 
-    /// Makes the trial point the current iterate; updates the filter and the
-    /// multipliers (independent dual step, κΣ safeguard) and the table row.
+    /// makes the trial point the current iterate (the multipliers take
+    /// the independent dual step and the κΣ safeguard) and augments the filter
+    /// unless the step is f-type; updates the table row.
     #[allow(clippy::too_many_arguments)]
     fn accept_trial(
         &mut self,
@@ -438,35 +490,42 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         _soc: bool,
         tag: StepTag,
         trials: u32,
-        r: &Reference,
+        r: &StepReference,
     ) {
+        // augment the filter (eq. 22) after an h-type step
         if !f_type {
             let s = &self.settings;
-            self.filter.add(
+            self.ls.filter.add(
                 (1.0 - s.gamma_theta) * r.theta,
                 r.phi - s.gamma_phi * r.theta,
             );
         }
-        std::mem::swap(&mut self.cur.w, &mut self.trial.w);
-        for (y, d) in self.cur.y.iter_mut().zip(&self.dy) {
+        // accept the trial point; z by eq. (14) with its own step size, then eq. (16)
+        std::mem::swap(&mut self.cur.iterate.w, &mut self.trial.iterate.w);
+        for (y, d) in self.cur.iterate.y.iter_mut().zip(&self.dir.dy) {
             *y += alpha * d;
         }
-        for (z, d) in self.cur.zl.iter_mut().zip(&self.dzl) {
+        for (z, d) in self.cur.iterate.zl.iter_mut().zip(&self.dir.dzl) {
             *z += alpha_z * d;
         }
-        for (z, d) in self.cur.zu.iter_mut().zip(&self.dzu) {
+        for (z, d) in self.cur.iterate.zu.iter_mut().zip(&self.dir.dzu) {
             *z += alpha_z * d;
         }
-        safeguard_bound_multipliers(&self.st, &mut self.cur, self.mu, self.settings.kappa_sigma);
-        self.f = self.f_t;
-        std::mem::swap(&mut self.g, &mut self.g_t);
-        std::mem::swap(&mut self.c, &mut self.c_t);
+        safeguard_bound_multipliers(
+            &self.st,
+            &mut self.cur.iterate,
+            self.barrier.mu,
+            self.settings.kappa_sigma,
+        );
+        self.cur.f = self.trial.f;
+        std::mem::swap(&mut self.cur.g, &mut self.trial.g);
+        std::mem::swap(&mut self.cur.c, &mut self.trial.c);
         // d_norm: the full step; the primal α scales it in Ipopt's table
-        self.last_record.d_norm = inf_norm(&self.dw);
-        self.last_record.alpha_pr = alpha;
-        self.last_record.alpha_du = alpha_z;
-        self.last_record.step_tag = tag;
-        self.last_record.ls_trials = trials;
-        self.last_record.regularization = (self.kkt.delta_w > 0.0).then_some(self.kkt.delta_w);
+        self.out.last_record.d_norm = inf_norm(&self.dir.dw);
+        self.out.last_record.alpha_pr = alpha;
+        self.out.last_record.alpha_du = alpha_z;
+        self.out.last_record.step_tag = tag;
+        self.out.last_record.ls_trials = trials;
+        self.out.last_record.regularization = (self.kkt.delta_w > 0.0).then_some(self.kkt.delta_w);
     }
 }

@@ -22,29 +22,56 @@ pub mod probe;
 mod residuals;
 mod restoration;
 mod scaling;
+mod state;
 pub(crate) mod structure;
 
-use crate::linalg::{FaerLdl, KktSolver};
-use crate::log::{IterationRecord, Logger, Observer, OutputSink, StepTag};
+use crate::linalg::KktSolver;
+use crate::log::{Logger, Observer, OutputSink};
 use crate::problem::NlpProblem;
 use crate::settings::Settings;
 use crate::solution::SolveResult;
 use crate::status::{SetupError, SolveStatus};
 use eval::Evaluator;
-use iterate::Iterate;
 use kkt::Kkt;
-use linesearch::Filter;
+use linesearch::LineSearchOutcome;
 pub use probe::{InertiaCorrection, KktProbe, ProbeDims, ProbeError};
 use residuals::Residuals;
+use state::{
+    empty_record, AcceptableState, BarrierState, BestIterate, Direction, LineSearchState, Output,
+    Point, RestorationRole, WorkVectors,
+};
 use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
 use structure::Structure;
 
-/// Builds a fresh linear solver (the restoration phase needs its own).
+/// Builds a fresh linear solver (the restoration phase needs its own). Kept for
+/// backends outside [`crate::settings::LinearSolver`]; the usual way to choose a
+/// backend is the `linear_solver` setting.
 pub type LinearSolverFactory = fn() -> Box<dyn KktSolver>;
 
-fn default_linear_solver() -> Box<dyn KktSolver> {
-    Box::new(FaerLdl::default())
+/// Where the KKT backend comes from.
+#[derive(Clone, Copy)]
+enum KktBackend {
+    /// The `linear_solver` setting.
+    FromSettings,
+    /// A caller's factory ([`Solver::with_linear_solver`]).
+    Factory(LinearSolverFactory),
+}
+
+impl KktBackend {
+    fn build(self, settings: &Settings) -> Box<dyn KktSolver> {
+        match self {
+            KktBackend::FromSettings => settings.linear_solver.build(),
+            KktBackend::Factory(factory) => factory(),
+        }
+    }
+
+    fn description(self, settings: &Settings) -> &'static str {
+        match self {
+            KktBackend::FromSettings => settings.linear_solver.description(),
+            KktBackend::Factory(_) => "a caller-supplied backend (LinearSolverFactory)",
+        }
+    }
 }
 
 /// How the main loop ended (internal: restoration exits are not user statuses).
@@ -76,88 +103,61 @@ pub struct Solver<'a, P: NlpProblem> {
     st: Structure,
     nlp: Evaluator<P>,
     kkt: Kkt,
-    factory: LinearSolverFactory,
+    backend: KktBackend,
     presolved: presolve::Presolve,
     x0: Vec<f64>,
-    // ---- current point and its evaluations (scaled) ----
-    cur: Iterate,
-    f: f64,
-    grad: Vec<f64>,
-    g: Vec<f64>,
-    c: Vec<f64>,
-    jac: Vec<f64>,
-    hess: Vec<f64>,
-    // ---- trial point ----
-    trial: Iterate,
-    f_t: f64,
-    g_t: Vec<f64>,
-    c_t: Vec<f64>,
-    // ---- directions and work vectors ----
-    dw: Vec<f64>,
-    dy: Vec<f64>,
-    dzl: Vec<f64>,
-    dzu: Vec<f64>,
-    dw_soc: Vec<f64>,
-    dy_soc: Vec<f64>,
-    c_soc: Vec<f64>,
-    rhs_w: Vec<f64>,
-    rhs_y: Vec<f64>,
-    r_d: Vec<f64>,
-    work_w: Vec<f64>,
-    work_y: Vec<f64>,
-    // ---- algorithm state ----
-    mu: f64,
-    tau: f64,
-    filter: Filter,
-    theta_max: f64,
-    theta_min: f64,
+    /// The current point and its evaluations.
+    cur: Point,
+    /// The trial point of the line search (values only).
+    trial: Point,
+    /// The search direction.
+    dir: Direction,
+    /// Right-hand sides and scratch.
+    work: WorkVectors,
+    /// μ and τ.
+    barrier: BarrierState,
+    /// Filter, watchdog and the other line-search heuristics.
+    ls: LineSearchState,
+    /// Measures of the current iterate.
     res: Residuals,
+    /// Iteration counter (restoration iterations included).
     iter: usize,
-    acceptable_count: usize,
-    tiny_step: bool,
-    /// Consecutive tiny steps.
-    tiny_count: usize,
-    /// Consecutive accepted steps shorter than the fraction-to-the-boundary step
-    /// (the watchdog's trigger).
-    shortened_count: usize,
-    /// The point the watchdog returns to, while it runs.
-    watchdog: Option<Box<linesearch::Watchdog>>,
-    last_record: IterationRecord,
-    mu_state: barrier::MuState,
-    // ---- best iterate ----
-    best: Iterate,
-    best_error: f64,
-    best_valid: bool,
-    // ---- output ----
-    logger: Logger,
-    observer: Option<Box<dyn Observer + 'a>>,
-    history: Vec<IterationRecord>,
-    // ---- restoration mode (when this solver solves a restoration NLP) ----
-    resto_exit: Option<RestoExitTest<'a, P>>,
-    is_restoration: bool,
+    /// The acceptable-termination counter.
+    acceptable: AcceptableState,
+    /// The best iterate so far.
+    best: BestIterate,
+    /// Log, observer, history.
+    out: Output<'a>,
+    /// Restoration mode and the cost of restoration phases.
+    role: RestorationRole<'a, P>,
     start_time: Option<Instant>,
-    iter_offset: usize,
-    resto_iterations: usize,
-    inner_linear_time: Duration,
-    inner_factorizations: usize,
 }
 
 impl<'a, P: NlpProblem> Solver<'a, P> {
     /// Checks the problem data and the settings, classifies the rows, builds the KKT
     /// pattern and runs the symbolic analysis (AMD + symbolic factorization) once.
+    /// The KKT backend is the `linear_solver` setting.
     ///
     /// Errors: inconsistent dimensions or patterns, NaN or crossed bounds, a
     /// non-finite start point, an invalid setting.
     pub fn new(problem: P, settings: Settings) -> Result<Self, SetupError> {
-        Self::with_linear_solver(problem, settings, default_linear_solver)
+        Self::with_backend(problem, settings, KktBackend::FromSettings)
     }
 
-    /// As [`Solver::new`] with another linear solver backend (for example the dense
-    /// reference [`crate::linalg::DenseLdl`] in tests).
+    /// As [`Solver::new`] with a linear solver backend built by `factory` (for a
+    /// backend that is not a `linear_solver` value); `linear_solver` is ignored.
     pub fn with_linear_solver(
         problem: P,
         settings: Settings,
         factory: LinearSolverFactory,
+    ) -> Result<Self, SetupError> {
+        Self::with_backend(problem, settings, KktBackend::Factory(factory))
+    }
+
+    fn with_backend(
+        problem: P,
+        settings: Settings,
+        backend: KktBackend,
     ) -> Result<Self, SetupError> {
         settings.validate()?;
         let (mut st, x0) = Structure::from_problem(&problem)?;
@@ -167,82 +167,54 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             presolve::Presolve::default()
         };
-        let kkt = Kkt::new(&st, factory(), &settings)
+        let kkt = Kkt::new(&st, backend.build(&settings), &settings)
             .map_err(|e| SetupError::LinearSolver(e.to_string()))?;
         let nlp = Evaluator::new(problem, st.n, st.m);
         let (nw, m, n) = (st.nw, st.m, st.n);
-        let nnz_j = st.jac_rows.len();
-        let nnz_h = st.hess_rows.len();
         let logger = Logger::new(OutputSink::Stdout, settings.print_level);
         Ok(Solver {
-            settings,
             nlp,
             kkt,
-            factory,
+            backend,
             presolved,
             x0,
-            cur: Iterate::default(),
-            f: 0.0,
-            grad: vec![0.0; n],
-            g: vec![0.0; m],
-            c: vec![0.0; m],
-            jac: vec![0.0; nnz_j],
-            hess: vec![0.0; nnz_h],
-            trial: Iterate::default(),
-            f_t: 0.0,
-            g_t: vec![0.0; m],
-            c_t: vec![0.0; m],
-            dw: vec![0.0; nw],
-            dy: vec![0.0; m],
-            dzl: Vec::new(),
-            dzu: Vec::new(),
-            dw_soc: vec![0.0; nw],
-            dy_soc: vec![0.0; m],
-            c_soc: vec![0.0; m],
-            rhs_w: vec![0.0; nw],
-            rhs_y: vec![0.0; m],
-            r_d: vec![0.0; nw],
-            work_w: vec![0.0; nw],
-            work_y: vec![0.0; m],
-            mu: 0.1,
-            tau: 0.99,
-            filter: Filter::default(),
-            theta_max: f64::INFINITY,
-            theta_min: 0.0,
+            cur: Point::with_derivatives(n, m, st.jac_rows.len(), st.hess_rows.len()),
+            trial: Point::values_only(m),
+            dir: Direction::new(nw, m),
+            work: WorkVectors::new(nw, m),
+            barrier: BarrierState::default(),
+            ls: LineSearchState {
+                theta_max: f64::INFINITY,
+                ..LineSearchState::default()
+            },
             res: Residuals::default(),
             iter: 0,
-            acceptable_count: 0,
-            tiny_step: false,
-            tiny_count: 0,
-            shortened_count: 0,
-            watchdog: None,
-            last_record: empty_record(),
-            mu_state: barrier::MuState::default(),
-            best: Iterate::default(),
-            best_error: f64::INFINITY,
-            best_valid: false,
-            logger,
-            observer: None,
-            history: Vec::new(),
-            resto_exit: None,
-            is_restoration: false,
+            acceptable: AcceptableState::default(),
+            best: BestIterate {
+                error: f64::INFINITY,
+                ..BestIterate::default()
+            },
+            out: Output {
+                logger,
+                observer: None,
+                history: Vec::new(),
+                last_record: empty_record(),
+            },
+            role: RestorationRole::default(),
             start_time: None,
-            iter_offset: 0,
-            resto_iterations: 0,
-            inner_linear_time: Duration::ZERO,
-            inner_factorizations: 0,
+            settings,
             st,
         })
     }
 
     /// Where the iteration table goes (default: standard output).
     pub fn set_output(&mut self, sink: OutputSink) {
-        self.logger.sink = sink;
+        self.out.logger.sink = sink;
     }
 
     /// Installs an observer called after every iteration; it can stop the solve.
     pub fn set_observer(&mut self, observer: impl Observer + 'a) {
-        self.observer = Some(Box::new(observer));
+        self.out.observer = Some(Box::new(observer));
     }
 
     /// The problem.
@@ -283,61 +255,75 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         result
     }
 
-    /// The main loop, step by step as in the paper.
+    /// The main loop, labelled with the steps of Algorithm A of Wächter & Biegler
+    /// (2006); A-1 (initialization) is [`Solver::initialize`].
     fn main_loop(&mut self) -> Exit {
         self.print_header();
         loop {
-            // Step 1: residuals and the optimality error at the current iterate.
-            self.compute_residuals();
-            self.remember_best();
-            // Output: one table row, then the observer.
-            if let ControlFlow::Break(()) = self.emit_record() {
-                return Exit::Status(SolveStatus::UserRequestedStop);
-            }
-            // Termination tests.
-            if let Some(exit) = self.check_termination() {
+            // A-2: the optimality error at the current iterate, the output row and
+            // the convergence tests of the overall problem (and the limits).
+            if let Some(exit) = self.check_convergence() {
                 return exit;
             }
-            // Step 2: the barrier parameter (monotone decrease or adaptive mode check).
+            // A-3: the barrier problem's convergence test and the update of μ and τ
+            // (monotone decrease, or the adaptive strategy's mode check).
             self.update_barrier_parameter();
-            // Step 3: the search direction (Hessian, inertia correction, solve).
-            let direction_ok =
-                if self.iter == 0 && self.settings.start_with_resto && !self.is_restoration {
-                    false
+            // A-4: the search direction (Hessian, inertia correction, solve).
+            let direction =
+                if self.iter == 0 && self.settings.start_with_resto && !self.role.is_restoration {
+                    Ok(false)
                 } else {
-                    match self.compute_search_direction() {
-                        Ok(ok) => ok,
-                        Err(status) => return Exit::Status(status),
-                    }
+                    self.compute_search_direction()
                 };
-            // Step 4: the line search (or the restoration phase).
-            let accepted = if direction_ok {
-                self.line_search()
-            } else {
-                linesearch::LineSearchOutcome::NeedRestoration
+            let outcome = match direction {
+                // A-5 to A-7: backtracking line search; the accepted trial point
+                // becomes the iterate and the filter is augmented if needed.
+                Ok(true) => self.line_search(),
+                Ok(false) => LineSearchOutcome::NeedRestoration,
+                Err(status) => return Exit::Status(status),
             };
-            match accepted {
-                linesearch::LineSearchOutcome::Accepted => {}
-                linesearch::LineSearchOutcome::NeedRestoration => {
-                    if let Some(exit) = self.restoration_phase() {
-                        return exit;
-                    }
+            // A-9: the feasibility restoration phase when no step was acceptable.
+            if outcome == LineSearchOutcome::NeedRestoration {
+                if let Some(exit) = self.restoration_phase() {
+                    return exit;
                 }
             }
-            // Step 5: the new point's derivatives.
-            if let Err(status) = self.evaluate_derivatives_at_current() {
+            // A-8: the next iteration, from the new point's derivatives.
+            if let Err(status) = self.next_iteration() {
                 return Exit::Status(status);
             }
-            self.iter += 1;
         }
+    }
+
+    /// A-2: residuals and optimality error of the current iterate, the best iterate,
+    /// the table row and observer, then the termination tests. `Some`: the solve ends.
+    fn check_convergence(&mut self) -> Option<Exit> {
+        self.compute_residuals();
+        self.remember_best();
+        self.record_objective();
+        if let ControlFlow::Break(()) = self.emit_record() {
+            return Some(Exit::Status(SolveStatus::UserRequestedStop));
+        }
+        self.check_termination()
+    }
+
+    /// A-8: gradient and Jacobian at the accepted point (f and g come from the line
+    /// search), and the iteration counter.
+    fn next_iteration(&mut self) -> Result<(), SolveStatus> {
+        self.evaluate_derivatives_at_current()?;
+        self.iter += 1;
+        Ok(())
     }
 
     /// Gradient and Jacobian at the accepted point (f and g come from the line search).
     fn evaluate_derivatives_at_current(&mut self) -> Result<(), SolveStatus> {
         let n = self.st.n;
-        let x = &self.cur.w[..n];
-        if self.nlp.grad(x, &mut self.grad).is_err()
-            || self.nlp.jac(x, &self.st.jac_rows, &mut self.jac).is_err()
+        let x = &self.cur.iterate.w[..n];
+        if self.nlp.grad(x, &mut self.cur.grad).is_err()
+            || self
+                .nlp
+                .jac(x, &self.st.jac_rows, &mut self.cur.jac)
+                .is_err()
         {
             return Err(SolveStatus::EvaluationError);
         }
@@ -352,45 +338,48 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
 
     /// Writes the table row of the current iterate and calls the observer.
     fn emit_record(&mut self) -> ControlFlow<()> {
-        let mut r = self.last_record.clone();
-        r.iter = self.iter + self.iter_offset;
-        r.restoration = self.is_restoration;
+        let mut r = self.out.last_record.clone();
+        r.iter = self.iter + self.role.iter_offset;
+        r.restoration = self.role.is_restoration;
         r.objective = self.user_objective();
         r.inf_pr = self.res.unscaled_primal;
         r.inf_du = self.res.dual_inf;
-        r.mu = self.mu;
-        self.logger.iteration(&r);
+        r.mu = self.barrier.mu;
+        self.out.logger.iteration(&r);
         if self.settings.keep_history {
-            self.history.push(r.clone());
+            self.out.history.push(r.clone());
         }
-        let flow = match &mut self.observer {
+        let flow = match &mut self.out.observer {
             Some(o) => o.on_iteration(&r),
             None => ControlFlow::Continue(()),
         };
-        self.last_record = r;
+        self.out.last_record = r;
         flow
     }
 
     /// The objective in user units (in restoration: the restoration objective).
     fn user_objective(&self) -> f64 {
-        self.f / self.nlp.obj_scale
+        self.cur.f / self.nlp.obj_scale
     }
 
+    /// Keeps the current iterate if its E₀ is the smallest so far.
     fn remember_best(&mut self) {
         let e = self.res.e0;
-        if e.is_finite() && (!self.best_valid || e <= self.best_error) {
-            if !self.best_valid {
-                self.best = self.cur.clone();
-            } else {
-                self.best.assign(&self.cur);
-            }
-            self.best_error = e;
-            self.best_valid = true;
+        if e.is_finite() && (!self.best.valid || e <= self.best.error) {
+            self.best.iterate.assign(&self.cur.iterate);
+            self.best.error = e;
+            self.best.valid = true;
         }
     }
 
+    /// Shifts the objective history of the acceptable test (`acceptable_obj_change_tol`).
+    fn record_objective(&mut self) {
+        self.acceptable.previous_objective = self.acceptable.current_objective;
+        self.acceptable.current_objective = Some(self.user_objective());
+    }
+
     fn print_header(&mut self) {
-        if self.is_restoration || self.settings.print_level < 4 {
+        if self.role.is_restoration || self.settings.print_level < 4 {
             return;
         }
         let (n, m, nnz_h, nnz_j) = self.kkt.dims();
@@ -415,7 +404,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
         }
         let text = format!(
-            "\nThis is polyfly-solver {} (primal-dual interior point, filter line search), linear solver: sparse LDL^T (faer AMD order, cached-pattern up-looking kernel)\n\n\
+            "\nThis is polyfly-solver {} (primal-dual interior point, filter line search), linear solver: {}\n\n\
              Number of nonzeros in constraint Jacobian...........: {nnz_j:8}\n\
              Number of nonzeros in Lagrangian Hessian.............: {nnz_h:8}\n\
              Number of nonzeros in KKT matrix (lower triangle)....: {:8}\n\n\
@@ -428,16 +417,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
              Total number of inequality constraints...............: {:8}\n\
              \x20                                       free rows: {:8}\n\n",
             env!("CARGO_PKG_VERSION"),
+            self.backend.description(&self.settings),
             self.kkt.nnz(),
             st.fixed.iter().filter(|f| **f).count(),
             st.ns,
             m - n_eq - st.ns,
         );
-        self.logger.write(4, &text);
+        self.out.logger.write(4, &text);
     }
 
     fn print_footer(&mut self, r: &SolveResult) {
-        if self.is_restoration {
+        if self.role.is_restoration {
             return;
         }
         let s = &r.stats;
@@ -461,7 +451,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
              Total wall-clock seconds                             = {:.3}\n\n\
              EXIT: {}\n",
             r.iterations,
-            crate::log::sci(self.f, 16),
+            crate::log::sci(self.cur.f, 16),
             crate::log::sci(r.objective, 16),
             crate::log::sci(self.res.dual_inf, 16),
             crate::log::sci(r.dual_infeasibility, 16),
@@ -488,24 +478,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             s.total_time.as_secs_f64(),
             r.status.message(),
         );
-        self.logger.write(3, &text);
-        self.logger.flush();
-    }
-}
-
-fn empty_record() -> IterationRecord {
-    IterationRecord {
-        iter: 0,
-        restoration: false,
-        objective: 0.0,
-        inf_pr: 0.0,
-        inf_du: 0.0,
-        mu: 0.0,
-        d_norm: 0.0,
-        regularization: None,
-        alpha_du: 0.0,
-        alpha_pr: 0.0,
-        step_tag: StepTag::None,
-        ls_trials: 0,
+        self.out.logger.write(3, &text);
+        self.out.logger.flush();
     }
 }

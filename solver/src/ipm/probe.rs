@@ -190,8 +190,9 @@ impl<P: NlpProblem> KktProbe<P> {
     ///
     /// Errors: those of [`Solver::new`], and [`ProbeError::Initialization`] if the
     /// start point cannot be evaluated.
+    /// The KKT backend is the `linear_solver` setting.
     pub fn new(problem: P, settings: Settings) -> Result<Self, ProbeError> {
-        Self::with_linear_solver(problem, settings, super::default_linear_solver)
+        Self::set_up(Solver::new(problem, settings)?)
     }
 
     /// As [`KktProbe::new`] with another linear solver backend (e.g. the dense
@@ -201,9 +202,12 @@ impl<P: NlpProblem> KktProbe<P> {
         settings: Settings,
         factory: LinearSolverFactory,
     ) -> Result<Self, ProbeError> {
-        let mut solver = Solver::with_linear_solver(problem, settings, factory)?;
+        Self::set_up(Solver::with_linear_solver(problem, settings, factory)?)
+    }
+
+    fn set_up(mut solver: Solver<'static, P>) -> Result<Self, ProbeError> {
         solver.initialize().map_err(ProbeError::Initialization)?;
-        // r_d (the Lagrangian gradient) feeds the Newton right-hand side.
+        // the Lagrangian gradient feeds the Newton right-hand side.
         solver.compute_residuals();
         // The initialization may have left the least-squares multiplier system
         // factored: not the Newton matrix, so not usable by the probe's solves.
@@ -228,22 +232,22 @@ impl<P: NlpProblem> KktProbe<P> {
 
     /// The current primal point `x` (length n).
     pub fn x(&self) -> &[f64] {
-        &self.solver.cur.w[..self.solver.st.n]
+        &self.solver.cur.iterate.w[..self.solver.st.n]
     }
 
     /// The current slacks (length [`ProbeDims::slacks`], scaled).
     pub fn slacks(&self) -> &[f64] {
-        &self.solver.cur.w[self.solver.st.n..]
+        &self.solver.cur.iterate.w[self.solver.st.n..]
     }
 
     /// The current constraint multipliers `y` (length m, scaled).
     pub fn multipliers(&self) -> &[f64] {
-        &self.solver.cur.y
+        &self.solver.cur.iterate.y
     }
 
     /// The barrier parameter μ the Newton right-hand side uses (the solver's `mu_init`).
     pub fn mu(&self) -> f64 {
-        self.solver.mu
+        self.solver.barrier.mu
     }
 
     /// The problem.
@@ -281,31 +285,31 @@ impl<P: NlpProblem> KktProbe<P> {
         s.kkt.factored = false;
         for (i, &v) in x.iter().enumerate() {
             if !s.st.fixed[i] {
-                s.cur.w[i] = v;
+                s.cur.iterate.w[i] = v;
             }
         }
-        s.cur.y.copy_from_slice(y);
-        let x = &s.cur.w[..n];
-        s.f = s.nlp.f(x).map_err(|source| ProbeError::Evaluation {
+        s.cur.iterate.y.copy_from_slice(y);
+        let x = &s.cur.iterate.w[..n];
+        s.cur.f = s.nlp.f(x).map_err(|source| ProbeError::Evaluation {
             what: "the objective",
             source,
         })?;
         s.nlp
-            .g(x, &mut s.g)
+            .g(x, &mut s.cur.g)
             .map_err(|source| ProbeError::Evaluation { what: "g", source })?;
         s.nlp
-            .grad(x, &mut s.grad)
+            .grad(x, &mut s.cur.grad)
             .map_err(|source| ProbeError::Evaluation {
                 what: "the objective gradient",
                 source,
             })?;
         s.nlp
-            .jac(x, &s.st.jac_rows, &mut s.jac)
+            .jac(x, &s.st.jac_rows, &mut s.cur.jac)
             .map_err(|source| ProbeError::Evaluation {
                 what: "the Jacobian",
                 source,
             })?;
-        s.st.constraint_residual(&s.cur.w, &s.g, &mut s.c);
+        s.st.constraint_residual(&s.cur.iterate.w, &s.cur.g, &mut s.cur.c);
         s.compute_residuals();
         Ok(())
     }
@@ -339,24 +343,24 @@ impl<P: NlpProblem> KktProbe<P> {
     /// solver's evaluator (prepare protocol, finiteness check, row scaling).
     pub fn eval_constraints(&mut self) -> Result<&[f64], ProbeError> {
         let s = &mut self.solver;
-        let x = &s.cur.w[..s.st.n];
+        let x = &s.cur.iterate.w[..s.st.n];
         s.nlp
-            .g(x, &mut s.g)
+            .g(x, &mut s.cur.g)
             .map_err(|source| ProbeError::Evaluation { what: "g", source })?;
-        Ok(&s.g)
+        Ok(&s.cur.g)
     }
 
     /// Scaled Jacobian values at the current point, in the problem's pattern order.
     pub fn eval_jacobian(&mut self) -> Result<&[f64], ProbeError> {
         let s = &mut self.solver;
-        let x = &s.cur.w[..s.st.n];
+        let x = &s.cur.iterate.w[..s.st.n];
         s.nlp
-            .jac(x, &s.st.jac_rows, &mut s.jac)
+            .jac(x, &s.st.jac_rows, &mut s.cur.jac)
             .map_err(|source| ProbeError::Evaluation {
                 what: "the Jacobian",
                 source,
             })?;
-        Ok(&s.jac)
+        Ok(&s.cur.jac)
     }
 
     /// Scaled Lagrangian Hessian `∇²f̃ + Σ y_j ∇²g̃_j` at the current point and
@@ -364,14 +368,14 @@ impl<P: NlpProblem> KktProbe<P> {
     /// the last Hessian evaluated; none is evaluated by [`KktProbe::new`].
     pub fn eval_hessian(&mut self) -> Result<&[f64], ProbeError> {
         let s = &mut self.solver;
-        let x = &s.cur.w[..s.st.n];
+        let x = &s.cur.iterate.w[..s.st.n];
         s.nlp
-            .hess(x, 1.0, &s.cur.y, &mut s.hess)
+            .hess(x, 1.0, &s.cur.iterate.y, &mut s.cur.hess)
             .map_err(|source| ProbeError::Evaluation {
                 what: "the Hessian",
                 source,
             })?;
-        Ok(&s.hess)
+        Ok(&s.cur.hess)
     }
 
     /// `Σ = z_l/(w − w_l) + z_u/(w_u − w)` per entry of `w = (x, s)` (length n + slacks),
@@ -388,14 +392,14 @@ impl<P: NlpProblem> KktProbe<P> {
         check_regularization("delta_w", delta_w)?;
         check_regularization("delta_c", delta_c)?;
         let s = &mut self.solver;
-        compute_sigma(&s.st, &s.cur, &mut s.kkt.sigma);
+        compute_sigma(&s.st, &s.cur.iterate, &mut s.kkt.sigma);
         Kkt::fill_into(
             &mut self.assembled,
             &s.st,
             (&s.kkt.hess_mask, &s.kkt.jac_mask),
             &s.kkt.sigma,
-            Some(&s.hess),
-            &s.jac,
+            Some(&s.cur.hess),
+            &s.cur.jac,
             delta_w,
             delta_c,
         );
@@ -411,11 +415,11 @@ impl<P: NlpProblem> KktProbe<P> {
         check_regularization("delta_c", delta_c)?;
         let s = &mut self.solver;
         s.kkt.factored = false;
-        compute_sigma(&s.st, &s.cur, &mut s.kkt.sigma);
+        compute_sigma(&s.st, &s.cur.iterate, &mut s.kkt.sigma);
         s.kkt.delta_w = delta_w;
         s.kkt.delta_c = delta_c;
         s.kkt.delta_c_target = 0.0;
-        let inertia = s.kkt.factor_once(&s.st, Some(&s.hess), &s.jac)?;
+        let inertia = s.kkt.factor_once(&s.st, Some(&s.cur.hess), &s.cur.jac)?;
         s.kkt.factored = inertia.zero == 0;
         Ok(inertia)
     }
@@ -425,12 +429,18 @@ impl<P: NlpProblem> KktProbe<P> {
     /// then increases δw until the inertia is `(n, m, 0)`.
     pub fn factor_with_inertia_correction(&mut self) -> Result<InertiaCorrection, ProbeError> {
         let s = &mut self.solver;
-        compute_sigma(&s.st, &s.cur, &mut s.kkt.sigma);
+        compute_sigma(&s.st, &s.cur.iterate, &mut s.kkt.sigma);
         s.kkt.delta_w_last = 0.0;
         s.kkt.perturbed_streak = 0;
         let before = s.kkt.n_factorizations;
         s.kkt
-            .factor_with_inertia_correction(&s.st, &s.hess, &s.jac, s.mu, &s.settings)
+            .factor_with_inertia_correction(
+                &s.st,
+                &s.cur.hess,
+                &s.cur.jac,
+                s.barrier.mu,
+                &s.settings,
+            )
             .map_err(step_failure)?;
         Ok(InertiaCorrection {
             delta_w: s.kkt.delta_w,
@@ -467,9 +477,9 @@ impl<P: NlpProblem> KktProbe<P> {
     /// The solver's Newton right-hand side at the current point and μ,
     /// `(−(∇φ_μ + J_wᵀ y), −c)`, as `(r_w, r_y)`.
     pub fn newton_rhs(&mut self) -> (&[f64], &[f64]) {
-        let mu = self.solver.mu;
+        let mu = self.solver.barrier.mu;
         self.solver.assemble_rhs(mu);
-        (&self.solver.rhs_w, &self.solver.rhs_y)
+        (&self.solver.work.rhs_w, &self.solver.work.rhs_y)
     }
 
     /// The solver's search direction `(dw, dy)` for its own right-hand side
@@ -479,12 +489,17 @@ impl<P: NlpProblem> KktProbe<P> {
         if !self.solver.kkt.factored {
             return Err(ProbeError::NotFactored);
         }
-        let mu = self.solver.mu;
+        let mu = self.solver.barrier.mu;
         let s = &mut self.solver;
         s.assemble_rhs(mu);
-        s.kkt
-            .solve(&s.st, &s.rhs_w, &s.rhs_y, &mut s.dw, &mut s.dy)?;
-        Ok((&s.dw, &s.dy))
+        s.kkt.solve(
+            &s.st,
+            &s.work.rhs_w,
+            &s.work.rhs_y,
+            &mut s.dir.dw,
+            &mut s.dir.dy,
+        )?;
+        Ok((&s.dir.dw, &s.dir.dy))
     }
 
     /// The right-hand side of the reduced `(n + m)` system of the last
@@ -625,6 +640,11 @@ mod tests {
         Box::new(DenseLdl::default())
     }
 
+    /// The default backend (the `linear_solver` default) as a factory.
+    fn default_linear_solver() -> Box<dyn KktSolver> {
+        Settings::default().linear_solver.build()
+    }
+
     /// The point of the tests: away from the solver's start, with a multiplier on the
     /// nonlinear row.
     const X: [f64; N] = [0.4, 1.0, -0.3, 0.5];
@@ -682,7 +702,7 @@ mod tests {
 
     #[test]
     fn inertia_matches_the_dense_reference_with_and_without_correction() {
-        let mut sparse = probe_at(crate::ipm::default_linear_solver);
+        let mut sparse = probe_at(default_linear_solver);
         let mut dense = probe_at(dense_factory);
         assert_eq!(sparse.dims().kkt_dim, N + M);
         assert_eq!(sparse.dims().slacks, 1);
@@ -714,7 +734,7 @@ mod tests {
 
     #[test]
     fn refined_solve_solves_the_full_newton_system() {
-        let mut p = probe_at(crate::ipm::default_linear_solver);
+        let mut p = probe_at(default_linear_solver);
         let ic = p.factor_with_inertia_correction().expect("correction");
         assert_eq!(ic.delta_c_target, 0.0);
         let sigma = p.barrier_diagonal().to_vec();
@@ -732,7 +752,7 @@ mod tests {
 
     #[test]
     fn unrefined_solve_solves_the_factored_reduced_system() {
-        let mut p = probe_at(crate::ipm::default_linear_solver);
+        let mut p = probe_at(default_linear_solver);
         let (dw, dc) = (0.5, 1e-6);
         let inertia = p.factor(dw, dc).expect("factor");
         assert_eq!(inertia.zero, 0);

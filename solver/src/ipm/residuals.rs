@@ -34,26 +34,26 @@ pub(crate) struct Residuals {
 }
 
 impl<'a, P: NlpProblem> Solver<'a, P> {
-    /// `∇_w L = (∇f + Jᵀy, −y_I) − z_l + z_u` into `self.r_d` (fixed variables zeroed).
+    /// `∇_w L = (∇f + Jᵀy, −y_I) − z_l + z_u` into `self.work.lagrangian_gradient` (fixed variables zeroed).
     pub(crate) fn lagrangian_gradient(&mut self) {
         let n = self.st.n;
-        self.r_d[..n].copy_from_slice(&self.grad);
+        self.work.lagrangian_gradient[..n].copy_from_slice(&self.cur.grad);
         for k in 0..self.st.jac_rows.len() {
             let (r, c) = (self.st.jac_rows[k], self.st.jac_cols[k]);
-            self.r_d[c] += self.jac[k] * self.cur.y[r];
+            self.work.lagrangian_gradient[c] += self.cur.jac[k] * self.cur.iterate.y[r];
         }
         for (k, &j) in self.st.slack_row.iter().enumerate() {
-            self.r_d[n + k] = -self.cur.y[j];
+            self.work.lagrangian_gradient[n + k] = -self.cur.iterate.y[j];
         }
         for (k, &i) in self.st.lower.iter().enumerate() {
-            self.r_d[i] -= self.cur.zl[k];
+            self.work.lagrangian_gradient[i] -= self.cur.iterate.zl[k];
         }
         for (k, &i) in self.st.upper.iter().enumerate() {
-            self.r_d[i] += self.cur.zu[k];
+            self.work.lagrangian_gradient[i] += self.cur.iterate.zu[k];
         }
         for i in 0..n {
             if self.st.fixed[i] {
-                self.r_d[i] = 0.0;
+                self.work.lagrangian_gradient[i] = 0.0;
             }
         }
     }
@@ -66,32 +66,33 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let obj_scale = self.nlp.obj_scale;
         let mut unscaled_dual: f64 = 0.0;
         for i in 0..n {
-            unscaled_dual = unscaled_dual.max(self.r_d[i].abs() / obj_scale);
+            unscaled_dual = unscaled_dual.max(self.work.lagrangian_gradient[i].abs() / obj_scale);
         }
         for (k, &j) in st.slack_row.iter().enumerate() {
-            unscaled_dual =
-                unscaled_dual.max(self.r_d[n + k].abs() * self.nlp.con_scale[j] / obj_scale);
+            unscaled_dual = unscaled_dual.max(
+                self.work.lagrangian_gradient[n + k].abs() * self.nlp.con_scale[j] / obj_scale,
+            );
         }
         let mut unscaled_primal: f64 = 0.0;
         for j in 0..st.m {
-            unscaled_primal = unscaled_primal.max(self.c[j].abs() / self.nlp.con_scale[j]);
+            unscaled_primal = unscaled_primal.max(self.cur.c[j].abs() / self.nlp.con_scale[j]);
         }
-        let mu = self.mu;
+        let mu = self.barrier.mu;
         let (mut compl, mut compl_mu): (f64, f64) = (0.0, 0.0);
         for (k, &i) in st.lower.iter().enumerate() {
-            let v = (self.cur.w[i] - st.w_l[i]) * self.cur.zl[k];
+            let v = (self.cur.iterate.w[i] - st.w_l[i]) * self.cur.iterate.zl[k];
             compl = compl.max(v.abs());
             compl_mu = compl_mu.max((v - mu).abs());
         }
         for (k, &i) in st.upper.iter().enumerate() {
-            let v = (st.w_u[i] - self.cur.w[i]) * self.cur.zu[k];
+            let v = (st.w_u[i] - self.cur.iterate.w[i]) * self.cur.iterate.zu[k];
             compl = compl.max(v.abs());
             compl_mu = compl_mu.max((v - mu).abs());
         }
         let s_max = self.settings.s_max;
         let nz = st.lower.len() + st.upper.len();
-        let z_one = one_norm(&self.cur.zl) + one_norm(&self.cur.zu);
-        let y_one = one_norm(&self.cur.y);
+        let z_one = one_norm(&self.cur.iterate.zl) + one_norm(&self.cur.iterate.zu);
+        let y_one = one_norm(&self.cur.iterate.y);
         let s_d = if st.m + nz > 0 {
             s_max.max((y_one + z_one) / (st.m + nz) as f64) / s_max
         } else {
@@ -102,8 +103,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             1.0
         };
-        let dual_inf = inf_norm(&self.r_d);
-        let primal_inf = inf_norm(&self.c);
+        let dual_inf = inf_norm(&self.work.lagrangian_gradient);
+        let primal_inf = inf_norm(&self.cur.c);
         self.res = Residuals {
             dual_inf,
             primal_inf,
@@ -114,7 +115,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             unscaled_dual,
             unscaled_primal,
             unscaled_compl: compl / obj_scale,
-            theta: one_norm(&self.c),
+            theta: one_norm(&self.cur.c),
         };
         if !self.res.e0.is_finite() {
             self.res.e0 = f64::INFINITY;
@@ -122,13 +123,13 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         }
     }
 
-    /// Convergence, acceptable level, limits, divergence (and the restoration exit).
+    /// convergence, acceptable level, limits, divergence (and the restoration exit).
     pub(crate) fn check_termination(&mut self) -> Option<Exit> {
         let s = &self.settings;
         let r = self.res;
-        if self.is_restoration {
-            if let Some(test) = self.resto_exit.as_mut() {
-                if test(&mut self.nlp.problem, &self.cur.w, &self.g) {
+        if self.role.is_restoration {
+            if let Some(test) = self.role.exit_test.as_mut() {
+                if test(&mut self.nlp.problem, &self.cur.iterate.w, &self.cur.g) {
                     self.nlp.invalidate();
                     return Some(Exit::RestorationSuccess);
                 }
@@ -142,23 +143,19 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         {
             return Some(Exit::Status(SolveStatus::Solved));
         }
-        if r.e0 <= s.acceptable_tol
-            && r.unscaled_dual <= s.acceptable_dual_inf_tol
-            && r.unscaled_primal <= s.acceptable_constr_viol_tol
-            && r.unscaled_compl <= s.acceptable_compl_inf_tol
-        {
-            self.acceptable_count += 1;
-            if s.acceptable_iter > 0 && self.acceptable_count >= s.acceptable_iter {
+        if self.current_is_acceptable() {
+            self.acceptable.count += 1;
+            if s.acceptable_iter > 0 && self.acceptable.count >= s.acceptable_iter {
                 return Some(Exit::Status(SolveStatus::SolvedToAcceptableLevel));
             }
         } else {
-            self.acceptable_count = 0;
+            self.acceptable.count = 0;
         }
         // repeated tiny steps with μ at its lower bound: no further progress possible
         let mu_lower = (s.tol.min(s.compl_inf_tol) / (s.barrier_tol_factor + 1.0)).max(s.mu_min);
-        if self.tiny_count >= 2
-            && self.mu <= mu_lower * (1.0 + 1e-12)
-            && inf_norm(&self.dy) / (1.0 + inf_norm(&self.cur.y)) < s.tiny_step_y_tol
+        if self.ls.tiny_count >= 2
+            && self.barrier.mu <= mu_lower * (1.0 + 1e-12)
+            && inf_norm(&self.dir.dy) / (1.0 + inf_norm(&self.cur.iterate.y)) < s.tiny_step_y_tol
         {
             return Some(Exit::Status(if self.current_is_acceptable() {
                 SolveStatus::SolvedToAcceptableLevel
@@ -166,26 +163,38 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 SolveStatus::SearchDirectionTooSmall
             }));
         }
-        if self.iter + self.iter_offset >= s.max_iter {
+        if self.iter + self.role.iter_offset >= s.max_iter {
             return Some(Exit::Status(SolveStatus::MaxIterations));
         }
         if self.elapsed() >= s.max_wall_time {
             return Some(Exit::Status(SolveStatus::MaxWallTime));
         }
-        if inf_norm(&self.cur.w[..self.st.n]) > s.diverging_iterates_tol {
+        if inf_norm(&self.cur.iterate.w[..self.st.n]) > s.diverging_iterates_tol {
             return Some(Exit::Status(SolveStatus::DivergingIterates));
         }
         None
     }
 
-    /// Whether the current iterate meets the acceptable tolerances.
+    /// Whether the current iterate meets the acceptable tolerances, including the
+    /// relative objective change since the previous iteration
+    /// (`acceptable_obj_change_tol`; passed when there is no previous iteration).
     pub(crate) fn current_is_acceptable(&self) -> bool {
         let s = &self.settings;
         let r = self.res;
+        let objective_settled = match (
+            self.acceptable.previous_objective,
+            self.acceptable.current_objective,
+        ) {
+            (Some(prev), Some(cur)) => {
+                (cur - prev).abs() / cur.abs().max(1.0) <= s.acceptable_obj_change_tol
+            }
+            _ => true,
+        };
         r.e0 <= s.acceptable_tol
             && r.unscaled_dual <= s.acceptable_dual_inf_tol
             && r.unscaled_primal <= s.acceptable_constr_viol_tol
             && r.unscaled_compl <= s.acceptable_compl_inf_tol
+            && objective_settled
     }
 
     /// The result in user units. The current iterate is reported unless the solve
@@ -193,22 +202,22 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     pub(crate) fn make_result(&mut self, status: SolveStatus) -> SolveResult {
         let st = &self.st;
         let (n, m) = (st.n, st.m);
-        let use_best = self.best_valid
-            && !self.cur.w.is_empty()
+        let use_best = self.best.valid
+            && !self.cur.iterate.w.is_empty()
             && !matches!(
                 status,
                 SolveStatus::Solved
                     | SolveStatus::SolvedToAcceptableLevel
                     | SolveStatus::LocalInfeasibility
             )
-            && self.best_error < self.res.e0;
+            && self.best.error < self.res.e0;
         let mut stats = SolveStats::default();
         self.nlp.fill_stats(&mut stats);
-        stats.linear_algebra_time = self.kkt.time + self.inner_linear_time;
-        stats.n_factorizations = self.kkt.n_factorizations + self.inner_factorizations;
-        stats.restoration_iterations = self.resto_iterations;
+        stats.linear_algebra_time = self.kkt.time + self.role.linear_time;
+        stats.n_factorizations = self.kkt.n_factorizations + self.role.factorizations;
+        stats.restoration_iterations = self.role.iterations;
         let iterations = self.iter;
-        if self.cur.w.is_empty() {
+        if self.cur.iterate.w.is_empty() {
             // initialization failed: report the start point
             let x = self.x0.clone();
             return SolveResult {
@@ -227,32 +236,32 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 history: self
                     .settings
                     .keep_history
-                    .then(|| std::mem::take(&mut self.history)),
+                    .then(|| std::mem::take(&mut self.out.history)),
             };
         }
         let mut res = self.res;
         let it = if use_best {
             // re-evaluate the measures at the best iterate
-            let best = self.best.clone();
+            let best = self.best.iterate.clone();
             let x = best.w[..n].to_vec();
             let ok = self.nlp.f(&x).and_then(|f| {
-                self.f = f;
-                self.nlp.g(&x, &mut self.g)?;
-                self.nlp.grad(&x, &mut self.grad)?;
-                self.nlp.jac(&x, &self.st.jac_rows, &mut self.jac)
+                self.cur.f = f;
+                self.nlp.g(&x, &mut self.cur.g)?;
+                self.nlp.grad(&x, &mut self.cur.grad)?;
+                self.nlp.jac(&x, &self.st.jac_rows, &mut self.cur.jac)
             });
             if ok.is_ok() {
-                self.cur = best;
-                let (w, g) = (self.cur.w.clone(), self.g.clone());
+                self.cur.iterate = best;
+                let (w, g) = (self.cur.iterate.w.clone(), self.cur.g.clone());
                 let mut c = vec![0.0; m];
                 self.st.constraint_residual(&w, &g, &mut c);
-                self.c = c;
+                self.cur.c = c;
                 self.compute_residuals();
                 res = self.res;
             }
-            &self.cur
+            &self.cur.iterate
         } else {
-            &self.cur
+            &self.cur.iterate
         };
         let st = &self.st;
         let sf = self.nlp.obj_scale;
@@ -274,9 +283,9 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         }
         // fixed variables: the bound multiplier balances ∇f + Jᵀλ
         if st.fixed.iter().any(|f| *f) {
-            let mut gl = self.grad.clone();
+            let mut gl = self.cur.grad.clone();
             for k in 0..st.jac_rows.len() {
-                gl[st.jac_cols[k]] += self.jac[k] * it.y[st.jac_rows[k]];
+                gl[st.jac_cols[k]] += self.cur.jac[k] * it.y[st.jac_rows[k]];
             }
             for i in 0..n {
                 if st.fixed[i] {
@@ -289,7 +298,9 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 }
             }
         }
-        let g: Vec<f64> = (0..m).map(|j| self.g[j] / self.nlp.con_scale[j]).collect();
+        let g: Vec<f64> = (0..m)
+            .map(|j| self.cur.g[j] / self.nlp.con_scale[j])
+            .collect();
         let mut viol: f64 = 0.0;
         for j in 0..m {
             viol = viol.max(st.g_l[j] - g[j]).max(g[j] - st.g_u[j]);
@@ -307,7 +318,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             z_l,
             z_u,
             g,
-            objective: self.f / sf,
+            objective: self.cur.f / sf,
             constraint_violation: viol.max(0.0),
             dual_infeasibility: res.unscaled_dual,
             complementarity: res.unscaled_compl,
@@ -316,7 +327,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             history: self
                 .settings
                 .keep_history
-                .then(|| std::mem::take(&mut self.history)),
+                .then(|| std::mem::take(&mut self.out.history)),
         }
     }
 }

@@ -15,17 +15,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if s.nlp_scaling_method == NlpScalingMethod::GradientBased {
             let gmax = s.nlp_scaling_max_gradient;
             let vmin = s.nlp_scaling_min_value;
-            self.nlp.grad(x, &mut self.grad)?;
-            let gnorm = self.grad.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            self.nlp.grad(x, &mut self.cur.grad)?;
+            let gnorm = self.cur.grad.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             let obj = if gnorm > gmax {
                 (gmax / gnorm).max(vmin)
             } else {
                 1.0
             };
-            self.nlp.jac(x, &self.st.jac_rows, &mut self.jac)?;
+            self.nlp.jac(x, &self.st.jac_rows, &mut self.cur.jac)?;
             let mut row_max = vec![0.0f64; self.st.m];
             for (k, &r) in self.st.jac_rows.iter().enumerate() {
-                row_max[r] = row_max[r].max(self.jac[k].abs());
+                row_max[r] = row_max[r].max(self.cur.jac[k].abs());
             }
             for (j, rm) in row_max.iter().enumerate() {
                 self.nlp.con_scale[j] = if *rm > gmax {
