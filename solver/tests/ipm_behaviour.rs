@@ -5,8 +5,8 @@ mod ipm_common;
 
 use ipm_common::{rosenbrock, Dense};
 use polyfly_solver::{
-    EvalError, InitialMultipliers, MuStrategy, NlpProblem, OutputSink, Settings, SettingsError,
-    SetupError, SolveStatus, Solver,
+    EvalError, InitialMultipliers, LinearSolver, MuStrategy, NlpProblem, OutputSink, Settings,
+    SettingsError, SetupError, SolveStatus, Solver,
 };
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -532,4 +532,60 @@ fn presolved_single_variable_rows_give_the_same_solution_and_multipliers() {
         b.z_l.iter().chain(&b.z_u).all(|z| z.abs() < 1e-6),
         "bound multipliers moved to λ"
     );
+}
+
+#[test]
+fn banner_names_the_linear_solver_in_use() {
+    #[derive(Clone, Default)]
+    struct Buf(Arc<Mutex<Vec<u8>>>);
+    impl std::io::Write for Buf {
+        fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+            self.0.lock().unwrap().extend_from_slice(b);
+            Ok(b.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    for backend in [
+        LinearSolver::CachedLdl,
+        LinearSolver::FaerSupernodal,
+        LinearSolver::Dense,
+    ] {
+        let buf = Buf::default();
+        let mut s = Settings::default();
+        s.print_level = 4;
+        s.linear_solver = backend;
+        let mut solver = Solver::new(rosenbrock(), s).unwrap();
+        solver.set_output(OutputSink::Writer(Box::new(buf.clone())));
+        assert_eq!(solver.solve().status, SolveStatus::Solved);
+        let text = String::from_utf8(buf.0.lock().unwrap().clone()).unwrap();
+        let banner = format!("linear solver: {}\n", backend.description());
+        assert!(text.contains(&banner), "{backend:?}: {text}");
+    }
+}
+
+#[test]
+fn bad_options_are_errors_naming_the_option_not_panics() {
+    // options set through the table: out of range, unparsable, unknown
+    let mut s = quiet();
+    for (name, value) in [
+        ("mu_init", "0"),
+        ("mu_init", "x"),
+        ("kappa_soc", "1"),
+        ("linear_solver", ""),
+        ("no_such", "1"),
+    ] {
+        let e = s.set_option(name, value).expect_err(name);
+        assert!(e.to_string().contains(name), "{e}");
+    }
+    // a field set out of range directly is caught at construction, naming it
+    s.residual_ratio_singular = -1.0;
+    match Solver::new(rosenbrock(), s) {
+        Err(SetupError::Settings(SettingsError::OutOfRange { name, .. })) => {
+            assert_eq!(name, "residual_ratio_singular")
+        }
+        Err(e) => panic!("{e}"),
+        Ok(_) => panic!("accepted residual_ratio_singular = -1"),
+    }
 }

@@ -57,7 +57,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 return Ok(false);
             }
             // a refined residual this large: the matrix is numerically singular
-            if !(self.kkt.residual_ratio > self.settings.residual_ratio_singular) {
+            let ratio = self.kkt.residual_ratio;
+            if ratio.is_nan() || ratio <= self.settings.residual_ratio_singular {
                 break;
             }
             if self

@@ -79,11 +79,13 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     ) -> Option<bool> {
         let s = &self.settings;
         if !theta.is_finite() || !phi.is_finite() || theta > self.ls.theta_max {
+            self.ls.last_rejection_by_filter = false;
             return None;
         }
         if phi > r.phi {
             let inc = (phi - r.phi).log10();
             if inc > s.obj_max_inc + r.phi.abs().log10().max(1.0) {
+                self.ls.last_rejection_by_filter = false;
                 return None;
             }
         }

@@ -99,12 +99,19 @@ pub(crate) type RestoExitTest<'a, P> = Box<dyn FnMut(&mut P, &[f64], &[f64]) -> 
 /// # }
 /// ```
 pub struct Solver<'a, P: NlpProblem> {
+    /// The options (checked).
     settings: Settings,
+    /// Rows, slacks, bounds and patterns of the problem.
     st: Structure,
+    /// The user's problem behind the scaling.
     nlp: Evaluator<P>,
+    /// The KKT system and its factorization.
     kkt: Kkt,
+    /// Where the KKT backend comes from (the restoration solver uses the same).
     backend: KktBackend,
+    /// Rows turned into bounds, mapped back at the end.
     presolved: presolve::Presolve,
+    /// The problem's start point (reported if the initialization fails).
     x0: Vec<f64>,
     /// The current point and its evaluations.
     cur: Point,
@@ -130,6 +137,7 @@ pub struct Solver<'a, P: NlpProblem> {
     out: Output<'a>,
     /// Restoration mode and the cost of restoration phases.
     role: RestorationRole<'a, P>,
+    /// When the (outermost) solve started, for `max_wall_time`.
     start_time: Option<Instant>,
 }
 
