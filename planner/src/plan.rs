@@ -541,7 +541,11 @@ pub fn solve_prepared_with<E>(
         }
         // A cheap pass finds the close approaches (first round) or the cuts; the
         // tight certificate is computed only when the cheap pass finds none.
-        let list_below = if rounds == 1 { data.margin + PROTECT_BAND } else { floor };
+        let list_below = if rounds == 1 {
+            data.margin + PROTECT_BAND
+        } else {
+            floor
+        };
         let mut clearance = report(&traj, f64::NEG_INFINITY, list_below);
         if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS || !result.status.is_success() {
             clearance = report(&traj, floor, floor);

@@ -49,7 +49,13 @@ fn integrate(v0: [f64; 3], jerks: &[[f64; 3]], dts: &[f64]) -> Motion {
 
 /// The smallest exact signed distance of the three true parts on `per_step`
 /// samples of every step (both ends included).
-fn dense_minimum(scene: &Scene, m: &Motion, jerks: &[[f64; 3]], dts: &[f64], per_step: usize) -> f64 {
+fn dense_minimum(
+    scene: &Scene,
+    m: &Motion,
+    jerks: &[[f64; 3]],
+    dts: &[f64],
+    per_step: usize,
+) -> f64 {
     let o = &scene.obstacles[0];
     let obstacle = Polytope::new(&o.a, &o.b).unwrap();
     let mut best = f64::INFINITY;

@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use polyfly_planner::nlp::RobotModel;
 use polyfly_planner::plan::{plan, Plan, PlanOptions};
-use polyfly_planner::scene::{load_scene, Scene};
+use polyfly_planner::scene::{load_scene, Safety, Scene};
 
 /// The project's `scenes/` directory.
 pub fn scenes_dir() -> PathBuf {
@@ -21,20 +21,27 @@ pub fn scene(name: &str) -> Scene {
     load_scene(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
-type Cache = Mutex<HashMap<(String, RobotModel), Arc<OnceLock<Plan>>>>;
+type Cache = Mutex<HashMap<(String, RobotModel, Safety), Arc<OnceLock<Plan>>>>;
 
-/// Plans `name` with `model` and default options, once per test binary.
+/// Plans `name` with `model` and default options (continuous safety), once per
+/// test binary.
 pub fn planned(name: &str, model: RobotModel) -> Plan {
+    planned_with(name, model, Safety::Continuous)
+}
+
+/// Plans `name` with `model` and `safety`, once per test binary.
+pub fn planned_with(name: &str, model: RobotModel, safety: Safety) -> Plan {
     static CACHE: OnceLock<Cache> = OnceLock::new();
     let cell = {
         let mut map = CACHE.get_or_init(Default::default).lock().unwrap();
-        map.entry((name.to_string(), model))
+        map.entry((name.to_string(), model, safety))
             .or_insert_with(|| Arc::new(OnceLock::new()))
             .clone()
     };
     cell.get_or_init(|| {
         let opts = PlanOptions {
             model,
+            safety: Some(safety),
             ..PlanOptions::default()
         };
         let p = plan(&scene(name), &opts).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -82,9 +89,35 @@ pub fn assert_audited(name: &str) {
     assert!(p.feasibility.goal_excess <= 1e-6, "{s}");
 }
 
-/// `|T − paper| ≤ 2 %`.
-pub fn assert_table1(name: &str, paper_t: f64) {
+/// The continuous-safety audit: the margin holds over the whole motion, by the
+/// certificate and by the sampled exact distance (1 mm tolerance), and the
+/// position and velocity bounds between the knots (1e-6).
+pub fn assert_continuous(name: &str) {
+    let sc = scene(name);
     let p = planned(name, RobotModel::PolyFly);
+    let s = format!(
+        "{}; certified {:.5} m, {} rounds, {} interior blocks, bounds between knots {:.2e}",
+        summary(&p),
+        p.clearance.certified_m,
+        p.stats.safety_rounds,
+        p.stats.interior_blocks,
+        p.feasibility.continuous_bound_violation
+    );
+    assert!(p.status.is_success(), "{s}");
+    assert!(p.clearance.certified_m >= sc.planner.margin - 1e-3, "{s}");
+    assert!(
+        p.clearance.min_continuous_m >= sc.planner.margin - 1e-3,
+        "{s}"
+    );
+    assert!(
+        p.clearance.certified_m <= p.clearance.min_continuous_m,
+        "{s}"
+    );
+}
+
+/// `|T − paper| ≤ 2 %` with the paper's formulation (`--safety knots`).
+pub fn assert_table1(name: &str, paper_t: f64) {
+    let p = planned_with(name, RobotModel::PolyFly, Safety::Knots);
     let s = summary(&p);
     assert!(p.status.is_success(), "{s}");
     assert!(
