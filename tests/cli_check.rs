@@ -365,3 +365,132 @@ fn broken_polytopes_exit_4() {
         );
     }
 }
+
+/// maze_2 with `extra` obstacles far from the start and the goal (each a 0.1 m cube at
+/// y = 2.8, x = −0.9 + 0.1·k, inside the position box).
+fn maze_2_with_obstacles(extra: usize) -> String {
+    let mut text = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenes/maze_2.toml"),
+    )
+    .unwrap();
+    for k in 0..extra {
+        text.push_str(&format!(
+            "\n[[obstacle]]\ncenter = [{:.2}, 2.8, 2.0]\nsize = [0.05, 0.05, 0.05]\n",
+            -0.9 + 0.1 * k as f64
+        ));
+    }
+    text
+}
+
+/// The size limits of docs/scene-format.md ("Size limits"): each exits 4 quickly (no
+/// allocation failure, no endless run), naming the file, the line, the key and the limit,
+/// for `check` and for `plan`.
+#[test]
+fn problems_too_large_for_memory_exit_4_naming_the_key_and_the_limit() {
+    let base = maze_2_with_obstacles(0);
+    // (what, replace, by, key, needle of the reported line, words of the message)
+    let cases: [(&str, &str, &str, &str, &str, &[&str]); 4] = [
+        (
+            "A* grid",
+            "resolution = 0.1",
+            "resolution = 1e-7",
+            "planner.guess.resolution",
+            "resolution = 1e-7",
+            &["A* grid", "cells", "limit of 1e8"],
+        ),
+        (
+            "knots",
+            "knots = 50",
+            "knots = 100000000",
+            "planner.knots",
+            "knots = 100000000",
+            &["100000000 knots", "limit of 10000"],
+        ),
+        (
+            "A* blocking",
+            "clearance = 0.2",
+            "clearance = 1000.0\nresolution = 0.001",
+            "planner.guess.clearance",
+            "clearance = 1000.0",
+            &["distance tests", "limit of 1e9"],
+        ),
+        (
+            "A* grid at the default step but a huge box",
+            "position_max = [5.0, 3.0, 0.5]",
+            "position_max = [1000000.0, 3.0, 0.5]",
+            "planner.guess.resolution",
+            "resolution = 0.1",
+            &["A* grid", "limit of 1e8"],
+        ),
+    ];
+    for (i, (what, from, to, key, needle, words)) in cases.iter().enumerate() {
+        let mut text = base.replacen(from, to, 1);
+        if *what == "A* blocking" {
+            // The new step follows the clearance: drop the old one.
+            text = text.replacen("resolution = 0.1\n", "", 1);
+        }
+        assert_ne!(text, base, "{what}");
+        let line = text.lines().position(|l| l.contains(needle)).unwrap() + 1;
+        let path = temp_scene(&format!("size_{i}.toml"), &text);
+        for command in ["check", "plan"] {
+            let started = std::time::Instant::now();
+            let out = polyfly(&[command.into(), path.to_string_lossy().into_owned()]);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(4), "{what} ({command}): {err}");
+            assert!(
+                started.elapsed().as_secs() < 20,
+                "{what} ({command}): {:?}",
+                started.elapsed()
+            );
+            let want = format!("{}:{line}: key `{key}`", path.display());
+            assert!(err.contains(&want), "{what}: `{err}` lacks `{want}`");
+            for w in *words {
+                assert!(err.contains(w), "{what}: `{err}` lacks `{w}`");
+            }
+        }
+    }
+}
+
+/// Knots × robot parts × obstacles is bounded too: 6000 knots pass with maze_2's 3
+/// obstacles but not with 20 more.
+#[test]
+fn too_many_collision_blocks_exit_4_naming_the_knots() {
+    let few = maze_2_with_obstacles(0).replacen("knots = 50", "knots = 6000", 1);
+    let many = maze_2_with_obstacles(20).replacen("knots = 50", "knots = 6000", 1);
+    let ok = temp_scene("blocks_ok.toml", &few);
+    let out = polyfly(&["check".into(), ok.to_string_lossy().into_owned()]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bad = temp_scene("blocks_bad.toml", &many);
+    let out = polyfly(&["check".into(), bad.to_string_lossy().into_owned()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{err}");
+    let line = many.lines().position(|l| l.contains("knots = 6000")).unwrap() + 1;
+    let want = format!("{}:{line}: key `planner.knots`", bad.display());
+    assert!(err.contains(&want), "`{err}` lacks `{want}`");
+    assert!(
+        err.contains("23 obstacles") && err.contains("limit of 300000"),
+        "{err}"
+    );
+}
+
+/// `plan --knots N` is held to the same limits, naming the flag.
+#[test]
+fn plan_knots_above_the_limit_exits_4_naming_the_flag() {
+    let out = polyfly(&[
+        "plan".into(),
+        "scenes/maze_7.toml".into(),
+        "--knots".into(),
+        "100000000".into(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(4), "{err}");
+    assert!(
+        err.contains("--knots 100000000") && err.contains("limit of 10000"),
+        "{err}"
+    );
+}

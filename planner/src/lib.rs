@@ -7,6 +7,7 @@
 
 pub mod scene;
 
+pub mod bench;
 pub mod clearance;
 pub mod guess;
 pub mod nlp;

@@ -687,3 +687,131 @@ fn json_negative_size() {
         "{err}"
     );
 }
+
+// The size limits (docs/scene-format.md, "Size limits"): one test per rule, and the
+// largest accepted values.
+
+#[test]
+fn knots_above_the_limit() {
+    let text = edit("knots = 40", "knots = 100000000");
+    rejects(
+        "knots_limit",
+        &text,
+        "planner.knots",
+        "knots = 100000000",
+        &format!("limit of {}", polyfly_planner::scene::MAX_KNOTS),
+    );
+}
+
+#[test]
+fn collision_blocks_above_the_limit() {
+    use polyfly_planner::scene::{MAX_COLLISION_BLOCKS, MAX_KNOTS, ROBOT_PARTS};
+    // The most knots the two obstacles of BASE allow, and one more.
+    let most = (MAX_COLLISION_BLOCKS / (ROBOT_PARTS * 2)).min(MAX_KNOTS);
+    let text = edit("knots = 40", &format!("knots = {most}"));
+    let path = write_scene("blocks_ok", "toml", &text);
+    assert_eq!(load_scene(&path).unwrap().planner.knots, most);
+    // Ten more obstacles, out of the robot's way: too many blocks at that N.
+    let mut text = text;
+    for k in 0..10 {
+        text.push_str(&format!(
+            "\n[[obstacle]]\ncenter = [{}, 1.9, 3.0]\nsize = [0.05, 0.05, 0.05]\n",
+            -0.9 + 0.1 * k as f64
+        ));
+    }
+    rejects(
+        "blocks_limit",
+        &text,
+        "planner.knots",
+        &format!("knots = {most}"),
+        &format!("12 obstacles = {} collision blocks", most * ROBOT_PARTS * 12),
+    );
+}
+
+#[test]
+fn astar_grid_above_the_limit() {
+    let text = edit("resolution = 0.1", "resolution = 1e-7");
+    rejects(
+        "grid_limit",
+        &text,
+        "planner.guess.resolution",
+        "resolution = 1e-7",
+        "limit of 1e8",
+    );
+    // The same step is fine without the grid: the waypoints guess builds none.
+    let text = edit(
+        "method = \"astar\"\nresolution = 0.1",
+        "method = \"waypoints\"\nwaypoints = [[0, 0, 0], [3, 0, 0]]\nresolution = 1e-7",
+    );
+    let path = write_scene("grid_waypoints", "toml", &text);
+    assert!(load_scene(&path).is_ok());
+}
+
+#[test]
+fn astar_grid_at_the_limit_is_accepted() {
+    // BASE's box is 5 m × 4 m: 0.0005 m gives 10⁴ × 8·10³ = 8·10⁷ cells.
+    let text = edit("resolution = 0.1", "resolution = 0.0005");
+    let path = write_scene("grid_ok", "toml", &text);
+    let scene = load_scene(&path).unwrap();
+    let cells = polyfly_planner::scene::astar_grid_cells(&scene);
+    assert_eq!(cells, [10_000.0, 8_000.0]);
+    assert!(cells[0] * cells[1] <= polyfly_planner::scene::MAX_ASTAR_CELLS);
+}
+
+#[test]
+fn astar_blocking_work_above_the_limit() {
+    let text = edit(
+        "resolution = 0.1\nclearance = 0.2",
+        "resolution = 0.001\nclearance = 1000.0",
+    );
+    rejects(
+        "blocking_limit",
+        &text,
+        "planner.guess.clearance",
+        "clearance = 1000.0",
+        "limit of 1e9",
+    );
+}
+
+#[test]
+fn a_missing_guess_table_is_reported_at_the_planner_table() {
+    // The default 0.1 m step on a 10⁶ m box: the key is not in the file.
+    let text = edit(
+        "position_max = [4.0, 2.0, 0.5]",
+        "position_max = [1000000.0, 2.0, 0.5]",
+    )
+    .replacen(
+        "[planner.guess]\nmethod = \"astar\"\nresolution = 0.1\nclearance = 0.2\n",
+        "",
+        1,
+    );
+    rejects(
+        "grid_default_step",
+        &text,
+        "planner.guess.resolution",
+        "[planner]",
+        "A* grid",
+    );
+}
+
+/// Every bundled scene is far inside the limits (the docs' table quotes these numbers).
+#[test]
+fn bundled_scenes_are_far_inside_the_size_limits() {
+    use polyfly_planner::scene::{astar_grid_cells, collision_blocks, MAX_ASTAR_CELLS};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let s = load_scene(&path).unwrap();
+        let cells = astar_grid_cells(&s);
+        assert!(s.planner.knots <= 60, "{}", path.display());
+        assert!(collision_blocks(s.planner.knots, s.obstacles.len()) <= 1_440);
+        assert!(cells[0] * cells[1] <= 4_000.0, "{}: {cells:?}", path.display());
+        assert!(cells[0] * cells[1] * 1e4 <= MAX_ASTAR_CELLS);
+        seen += 1;
+    }
+    assert!(seen >= 12);
+}

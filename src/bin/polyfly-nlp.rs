@@ -16,10 +16,17 @@
 //! Exit codes: 0 solved or acceptable, 3 the solver stopped without a solution,
 //! 4 unreadable, malformed or unsupported `.nl` file, 2 usage or invalid option,
 //! 1 other errors.
+//!
+//! The command line is parsed with clap (derive), as `polyfly`'s. AMPL's single-dash
+//! `-AMPL` is accepted as such (it is rewritten to the hidden `--AMPL` before
+//! parsing); a value that starts with a minus (`bound_push -1`) is an option value,
+//! not a flag.
 
 use polyfly::solver::ampl::sol::{Outcome, SolFile};
 use polyfly::solver::ampl::{read_nl_file, write_nl, AmplProblem, NlFormat, NlModel};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use polyfly::solver::{OutputSink, Settings, SolveStatus, Solver};
+use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -31,10 +38,86 @@ const USAGE: &str = "usage:
 options: Ipopt's names (tol, max_iter, print_level, mu_strategy, acceptable_tol, max_wall_time, ...),
 also read from the environment variable polyfly_nlp_options; objno=K picks objective K (1-based).";
 
+/// The `polyfly` interior-point solver as an AMPL solver: reads STUB.nl, solves it and
+/// writes STUB.sol.
+#[derive(Debug, Parser)]
+#[command(
+    name = "polyfly-nlp",
+    version,
+    about,
+    disable_version_flag = true,
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    allow_negative_numbers = true,
+    after_help = "options: Ipopt's names (tol, max_iter, print_level, mu_strategy, acceptable_tol, \
+max_wall_time, ...), also read from the environment variable polyfly_nlp_options; objno=K picks \
+objective K (1-based)."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Sub>,
+    #[command(flatten)]
+    solve: SolveArgs,
+    /// Print the version.
+    #[arg(short = 'v', long = "version", action = clap::ArgAction::Version)]
+    version: Option<bool>,
+}
+
+/// `polyfly-nlp STUB[.nl] [-AMPL] [--json] [--solver polyfly|ipopt] [--no-sol] [KEY=VALUE ...]`.
+#[derive(Debug, Args)]
+struct SolveArgs {
+    /// The problem: STUB.nl, or STUB when STUB.nl exists.
+    #[arg(required = true, value_name = "STUB[.nl]")]
+    stub: Option<String>,
+    /// Solver options `KEY=VALUE` (or `KEY VALUE`), after those of the environment.
+    #[arg(value_name = "KEY=VALUE")]
+    options: Vec<String>,
+    /// Accepted for AMPL, which calls solvers with `-AMPL`; changes nothing.
+    #[arg(long = "AMPL", hide = true)]
+    ampl: bool,
+    /// Print one JSON object on stdout instead of the log.
+    #[arg(long)]
+    json: bool,
+    /// The solver (ipopt only in a build with the cargo feature `ipopt`).
+    #[arg(long, value_enum, default_value_t = Which::Polyfly)]
+    solver: Which,
+    /// Do not write STUB.sol.
+    #[arg(long)]
+    no_sol: bool,
+}
+
+#[derive(Debug, Subcommand)]
+enum Sub {
+    /// Solve every .nl file of DIR with polyfly (and Ipopt, in a build with the `ipopt`
+    /// feature) and print a Markdown table.
+    Compare {
+        /// The directory of .nl files.
+        dir: String,
+        /// Solver options `KEY=VALUE` (or `KEY VALUE`) for every file.
+        #[arg(value_name = "KEY=VALUE")]
+        options: Vec<String>,
+    },
+    /// Rewrite an .nl file in the text (`g`) or binary (`b`) format.
+    Convert {
+        /// The .nl file to read.
+        input: String,
+        /// The .nl file to write.
+        output: String,
+        /// Write the text format.
+        #[arg(long, conflicts_with = "binary", required_unless_present = "binary")]
+        text: bool,
+        /// Write the binary format.
+        #[arg(long)]
+        binary: bool,
+    },
+}
+
 /// Which solver runs the problem.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 enum Which {
+    /// The workspace's interior-point solver.
     Polyfly,
+    /// Ipopt (MUMPS), in a build with the cargo feature `ipopt`.
     Ipopt,
 }
 
@@ -340,56 +423,15 @@ fn sol_path(path: &Path) -> PathBuf {
     p
 }
 
-fn solve_command(args: &[String]) -> Result<u8, Fail> {
-    let mut stub: Option<String> = None;
-    let mut json = false;
-    let mut write_sol = true;
-    let mut which = Which::Polyfly;
-    let mut rest = Vec::new();
-    let mut i = 0;
-    while i < args.len() {
-        let a = &args[i];
-        match a.as_str() {
-            "-AMPL" => {}
-            "--json" => json = true,
-            "--no-sol" => write_sol = false,
-            "--solver" => {
-                i += 1;
-                which = match args.get(i).map(String::as_str) {
-                    Some("polyfly") => Which::Polyfly,
-                    Some("ipopt") => Which::Ipopt,
-                    other => {
-                        return Err(usage(format!(
-                            "--solver expects polyfly or ipopt, found {other:?}"
-                        )))
-                    }
-                };
-            }
-            s if s.starts_with("--solver=") => {
-                which = match &s[9..] {
-                    "polyfly" => Which::Polyfly,
-                    "ipopt" => Which::Ipopt,
-                    other => {
-                        return Err(usage(format!(
-                            "--solver expects polyfly or ipopt, found {other:?}"
-                        )))
-                    }
-                }
-            }
-            s if s.starts_with('-') && s.len() > 1 => {
-                return Err(usage(format!("unknown flag {s}")))
-            }
-            _ if stub.is_none() => stub = Some(a.clone()),
-            _ => rest.push(a.clone()),
-        }
-        i += 1;
-    }
-    let stub = stub.ok_or_else(|| usage("missing STUB"))?;
-    let mut path = PathBuf::from(&stub);
+fn solve_command(args: &SolveArgs) -> Result<u8, Fail> {
+    let (json, write_sol, which) = (args.json, !args.no_sol, args.solver);
+    let rest = &args.options;
+    let stub = args.stub.as_deref().ok_or_else(|| usage("missing STUB"))?;
+    let mut path = PathBuf::from(stub);
     if !path.exists() && path.extension().is_none_or(|e| e != "nl") {
         path = PathBuf::from(format!("{stub}.nl"));
     }
-    let opts = collect_options(&rest)?;
+    let opts = collect_options(rest)?;
     let (model, s) = run_file(&path, which, &opts, json)?;
     if write_sol {
         let msg = format!("polyfly-nlp ({}): {}", which.name(), s.outcome.message());
@@ -422,19 +464,7 @@ fn solve_command(args: &[String]) -> Result<u8, Fail> {
     Ok(if s.outcome.is_success() { 0 } else { 3 })
 }
 
-fn convert_command(args: &[String]) -> Result<u8, Fail> {
-    let mut files = Vec::new();
-    let mut format = None;
-    for a in args {
-        match a.as_str() {
-            "--text" => format = Some(NlFormat::Text),
-            "--binary" => format = Some(NlFormat::Binary),
-            _ => files.push(a.clone()),
-        }
-    }
-    let (Some(format), [input, output]) = (format, files.as_slice()) else {
-        return Err(usage("convert needs IN.nl OUT.nl and --text or --binary"));
-    };
+fn convert_command(input: &str, output: &str, format: NlFormat) -> Result<u8, Fail> {
     let model = load(Path::new(input))?;
     std::fs::write(output, write_nl(&model, format)).map_err(|e| Fail {
         code: 1,
@@ -451,11 +481,8 @@ fn geometric_mean(v: &[f64], shift: f64) -> f64 {
     (v.iter().map(|x| (x + shift).ln()).sum::<f64>() / v.len() as f64).exp() - shift
 }
 
-fn compare_command(args: &[String]) -> Result<u8, Fail> {
-    let Some(dir) = args.first() else {
-        return Err(usage("compare needs a directory"));
-    };
-    let opts = collect_options(&args[1..])?;
+fn compare_command(dir: &str, options: &[String]) -> Result<u8, Fail> {
+    let opts = collect_options(options)?;
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map_err(|e| Fail {
             code: 1,
@@ -546,21 +573,39 @@ fn compare_command(args: &[String]) -> Result<u8, Fail> {
     Ok(0)
 }
 
+/// The command line with AMPL's `-AMPL` spelled `--AMPL`, the flag clap knows.
+fn clap_args(args: impl IntoIterator<Item = OsString>) -> Vec<OsString> {
+    args.into_iter()
+        .map(|a| if a == "-AMPL" { "--AMPL".into() } else { a })
+        .collect()
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        None => Err(usage("missing STUB")),
-        Some("-h" | "--help") => {
-            println!("{USAGE}");
-            Ok(0)
+    let cli = match Cli::try_parse_from(clap_args(std::env::args_os())) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // Help and version go to stdout (exit 0), errors to stderr (exit 2).
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
         }
-        Some("-v" | "--version") => {
-            println!("polyfly-nlp {}", env!("CARGO_PKG_VERSION"));
-            Ok(0)
+    };
+    let result = match &cli.command {
+        Some(Sub::Compare { dir, options }) => compare_command(dir, options),
+        Some(Sub::Convert {
+            input,
+            output,
+            binary,
+            ..
+        }) => {
+            let format = if *binary {
+                NlFormat::Binary
+            } else {
+                NlFormat::Text
+            };
+            convert_command(input, output, format)
         }
-        Some("compare") => compare_command(&args[1..]),
-        Some("convert") => convert_command(&args[1..]),
-        Some(_) => solve_command(&args),
+        None => solve_command(&cli.solve),
     };
     match result {
         Ok(code) => ExitCode::from(code),

@@ -205,7 +205,7 @@ struct BenchArgs {
     /// guess-weight=X,..., time-weight=X,..., velocity-init=on|off|code|paper|zero,...,
     /// duals=warm|cold,... The last value is the reference of the summary.
     #[arg(long, value_name = "KEY=V1,V2,...", value_parser = bench::parse_ablation)]
-    ablation: Vec<bench::Ablation>,
+    ablation: Vec<polyfly_planner::bench::Ablation>,
     /// A table of the paper: 1 the models polyfly, single and agnostic; 2 guess-weight=0,1,5;
     /// 3 velocity-init=on,off.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=3),

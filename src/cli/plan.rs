@@ -4,7 +4,7 @@
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
 use polyfly_planner::output::{write_outputs, PlanSummary};
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
-use polyfly_planner::scene::load_scene;
+use polyfly_planner::scene::{check_problem_size, load_scene, Scene};
 
 use super::{PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE};
 
@@ -28,6 +28,10 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
             return EXIT_INVALID;
         }
     };
+    if let Some(message) = knots_too_large(args, &scene) {
+        eprintln!("error: {message}");
+        return EXIT_INVALID;
+    }
     if args.json && args.verbose {
         eprintln!("note: -v is ignored with --json (the iteration table would mix with the JSON on stdout)");
     }
@@ -102,6 +106,17 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     } else {
         EXIT_NOT_SOLVED
     }
+}
+
+/// A message when `--knots` makes the problem larger than the size limits of the
+/// scene format (exit code 4), naming the flag.
+fn knots_too_large(args: &PlanArgs, scene: &Scene) -> Option<String> {
+    let n = args.knots?;
+    let mut sized = scene.clone();
+    sized.planner.knots = n;
+    check_problem_size(&sized)
+        .err()
+        .map(|e| format!("--knots {n}: {e}"))
 }
 
 /// A message for a flag value out of range (exit code 4), naming the flag.

@@ -1,10 +1,11 @@
 //! Geometric validation of a scene with `polyfly-geometry`: every obstacle a bounded
 //! polytope with an interior, and the robot at rest (cable vertical) at the start and
-//! at the goal at least `margin` from every obstacle (exact distance, Clarabel SOCP).
+//! at the goal at least `margin` from every obstacle (exact distance, Clarabel SOCP);
+//! and the size limits of [`super::size`] (knots, collision blocks, A* grid).
 
 use polyfly_geometry::{polytope_distance, GeometryError, OrientedBox, Polytope};
 
-use super::load::Checker;
+use super::checker::Checker;
 use super::{RestCollision, Scene, SceneError, Vec3};
 
 /// The three robot parts at rest with the payload centre at `p` (the cable hangs
@@ -24,6 +25,14 @@ pub(crate) fn rest_parts(scene: &Scene, p: Vec3) -> [(&'static str, Vec3, Vec3);
     ]
 }
 
+/// The size limits of [`super::size::check_problem_size`], as a scene error at the
+/// line of the key they name.
+pub(crate) fn check_size(scene: &Scene, checker: &Checker<'_>) -> Result<(), SceneError> {
+    super::size::check_problem_size(scene).map_err(|e| checker.invalid(e.key(), e.to_string()))
+}
+
+/// Every obstacle a valid polytope, and the robot at rest at the start and at the goal
+/// at least `margin` from every obstacle.
 pub(crate) fn check_geometry(scene: &Scene, checker: &Checker<'_>) -> Result<(), SceneError> {
     let mut polytopes = Vec::with_capacity(scene.obstacles.len());
     for (k, o) in scene.obstacles.iter().enumerate() {

@@ -6,14 +6,22 @@
 //! Units: metres, seconds, kilograms. World frame: right-handed, z up, gravity
 //! 9.81 m/s² along −z. Every position is the **payload** centre.
 
+mod checker;
 mod checks;
 mod error;
 mod json_lines;
 mod load;
+mod locate;
 mod raw;
+mod size;
 
 pub use error::{RestCollision, SceneError};
-pub use load::{load_scene, parse_scene, SceneSource};
+pub use load::{load_scene, parse_scene};
+pub use locate::SceneSource;
+pub use size::{
+    astar_grid_cells, check_problem_size, collision_blocks, SizeLimitError, MAX_ASTAR_BLOCKING_WORK,
+    MAX_ASTAR_CELLS, MAX_COLLISION_BLOCKS, MAX_KNOTS, ROBOT_PARTS,
+};
 
 /// A 3-vector (x, y, z) in the world frame unless said otherwise.
 pub type Vec3 = [f64; 3];

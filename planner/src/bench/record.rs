@@ -1,0 +1,204 @@
+//! One run of a benchmark: which scene, model, variant and trial, and what the plan
+//! measured (or why it could not run), with the paper's success rule.
+
+use polyfly_solver::SolveStatus;
+
+use crate::nlp::RobotModel;
+use crate::output::PlanSummary;
+use crate::plan::{Plan, PlanStatus};
+
+/// Which run: scene × model × variant × trial.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunId {
+    /// Scene name.
+    pub scene: String,
+    /// Robot model.
+    pub model: RobotModel,
+    /// Variant label (empty without ablations).
+    pub variant: String,
+    /// Trial index: 0 plans from the unperturbed guess, k ≥ 1 with seed k.
+    pub trial: usize,
+}
+
+impl RunId {
+    /// The perturbation seed of the trial (`None` for trial 0).
+    pub fn seed(&self) -> Option<u64> {
+        (self.trial > 0).then_some(self.trial as u64)
+    }
+}
+
+/// What a plan measured: the numbers of `plan --json`, with the statuses as enums.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunMetrics {
+    /// The plan's status.
+    pub status: PlanStatus,
+    /// The solver's own status behind it.
+    pub solver_status: SolveStatus,
+    /// T = Σ dt_k, s.
+    pub duration_s: f64,
+    /// Length of the polyline through the payload knots, m.
+    pub path_length_m: f64,
+    /// Interior-point iterations.
+    pub iterations: usize,
+    /// Wall time of the whole plan call (guess, warm start, solve), s.
+    pub solve_time_s: f64,
+    /// Final objective.
+    pub objective: f64,
+    /// Smallest exact distance robot ↔ obstacle at the knots, m (NaN without obstacles).
+    pub min_clearance_knots_m: f64,
+    /// The same over the continuous trajectory, m.
+    pub min_clearance_continuous_m: f64,
+    /// Collision-free over the continuous trajectory (the continuous audit).
+    pub collision_free: bool,
+}
+
+impl RunMetrics {
+    /// The metrics of a plan.
+    pub fn of(plan: &Plan) -> Self {
+        RunMetrics {
+            status: plan.status,
+            solver_status: plan.stats.solver_status,
+            duration_s: plan.duration_s,
+            path_length_m: plan.path_length_m,
+            iterations: plan.stats.iterations,
+            solve_time_s: plan.stats.total_time_s,
+            objective: plan.objective,
+            min_clearance_knots_m: plan.clearance.min_knots_m,
+            min_clearance_continuous_m: plan.clearance.min_continuous_m,
+            collision_free: plan.clearance.collision_free(),
+        }
+    }
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RunOutcome {
+    /// The planner returned a plan (solved or not).
+    Planned(RunMetrics),
+    /// The run could not start (the planner's error message); the others go on.
+    Error(String),
+}
+
+/// One run and its outcome.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunRecord {
+    /// Which run.
+    pub id: RunId,
+    /// What it gave.
+    pub outcome: RunOutcome,
+}
+
+/// What a [`Failure`] is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FailureKind {
+    /// The planner returned an error (no value).
+    Error,
+    /// Not solved: the value is the iterations it stopped after.
+    NotSolved,
+    /// Solved, but the smallest knot clearance (the value, m) is ≤ 0.
+    KnotCollision,
+    /// A success whose smallest continuous clearance (the value, m) is ≤ 0.
+    ContinuousCollision,
+}
+
+/// Why a run is not a success, or not collision-free between the knots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Failure {
+    /// The plan's status (`None` when the planner returned an error).
+    pub status: Option<PlanStatus>,
+    /// What is measured.
+    pub kind: FailureKind,
+    /// The measured value (iterations, or a clearance in m; NaN for an error).
+    pub value: f64,
+}
+
+impl Failure {
+    /// The status as the command line spells it (`error` for a planner error).
+    pub fn status_name(&self) -> &'static str {
+        self.status.map_or("error", PlanStatus::as_str)
+    }
+}
+
+impl RunRecord {
+    /// The metrics, when the planner returned a plan.
+    pub fn metrics(&self) -> Option<&RunMetrics> {
+        match &self.outcome {
+            RunOutcome::Planned(m) => Some(m),
+            RunOutcome::Error(_) => None,
+        }
+    }
+
+    /// Status `solved` or `acceptable`.
+    pub fn is_solved(&self) -> bool {
+        self.metrics().is_some_and(|m| m.status.is_success())
+    }
+
+    /// The paper's success: solved (or acceptable) and collision-free at the knots
+    /// (a NaN clearance, a scene without obstacles, counts as free).
+    pub fn is_success(&self) -> bool {
+        self.metrics()
+            .is_some_and(|m| m.status.is_success() && !(m.min_clearance_knots_m <= 0.0))
+    }
+
+    /// A success that is also collision-free over the continuous trajectory.
+    pub fn is_continuous_success(&self) -> bool {
+        self.is_success() && self.metrics().is_some_and(|m| m.collision_free)
+    }
+
+    /// Whether the planner returned an error.
+    pub fn is_error(&self) -> bool {
+        matches!(self.outcome, RunOutcome::Error(_))
+    }
+
+    /// Why the run is not a success, or not collision-free between the knots (`None`
+    /// for a continuous success).
+    pub fn failure(&self) -> Option<Failure> {
+        let m = match &self.outcome {
+            RunOutcome::Error(_) => {
+                return Some(Failure {
+                    status: None,
+                    kind: FailureKind::Error,
+                    value: f64::NAN,
+                })
+            }
+            RunOutcome::Planned(m) => m,
+        };
+        let failure = |kind, value| {
+            Some(Failure {
+                status: Some(m.status),
+                kind,
+                value,
+            })
+        };
+        if !m.status.is_success() {
+            failure(FailureKind::NotSolved, m.iterations as f64)
+        } else if !self.is_success() {
+            failure(FailureKind::KnotCollision, m.min_clearance_knots_m)
+        } else if !m.collision_free {
+            failure(
+                FailureKind::ContinuousCollision,
+                m.min_clearance_continuous_m,
+            )
+        } else {
+            None
+        }
+    }
+
+    /// The `plan --json` object of the run (`None` for a planner error).
+    pub fn plan_summary(&self) -> Option<PlanSummary> {
+        let m = self.metrics()?;
+        Some(PlanSummary {
+            scene: self.id.scene.clone(),
+            model: self.id.model.name().to_string(),
+            status: m.status.as_str().to_string(),
+            duration_s: m.duration_s,
+            path_length_m: m.path_length_m,
+            iterations: m.iterations,
+            solve_time_s: m.solve_time_s,
+            objective: m.objective,
+            min_clearance_knots_m: m.min_clearance_knots_m,
+            min_clearance_continuous_m: m.min_clearance_continuous_m,
+            collision_free: m.collision_free,
+        })
+    }
+}

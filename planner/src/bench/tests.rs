@@ -1,0 +1,378 @@
+//! The aggregation on hand-made run records, and the runner's order and errors with
+//! a planner that never plans.
+
+use std::path::Path;
+
+use polyfly_solver::SolveStatus;
+
+use super::*;
+use crate::plan::PlanStatus;
+
+/// A planned run: status, T, iterations, knot and continuous clearances.
+fn planned(
+    scene: &str,
+    model: RobotModel,
+    variant: &str,
+    trial: usize,
+    status: PlanStatus,
+    t: f64,
+    iterations: usize,
+    knots_m: f64,
+    continuous_m: f64,
+) -> RunRecord {
+    RunRecord {
+        id: RunId {
+            scene: scene.into(),
+            model,
+            variant: variant.into(),
+            trial,
+        },
+        outcome: RunOutcome::Planned(RunMetrics {
+            status,
+            solver_status: SolveStatus::Solved,
+            duration_s: t,
+            path_length_m: 2.0 * t,
+            iterations,
+            solve_time_s: iterations as f64 / 100.0,
+            objective: t,
+            min_clearance_knots_m: knots_m,
+            min_clearance_continuous_m: continuous_m,
+            collision_free: continuous_m > 0.0,
+        }),
+    }
+}
+
+fn error(scene: &str, model: RobotModel, variant: &str, trial: usize) -> RunRecord {
+    RunRecord {
+        id: RunId {
+            scene: scene.into(),
+            model,
+            variant: variant.into(),
+            trial,
+        },
+        outcome: RunOutcome::Error("solver setup: bad".into()),
+    }
+}
+
+use PlanStatus::{Acceptable, Infeasible, MaxIterations, Solved};
+use RobotModel::{PolyFly, Single};
+
+/// One row of five runs: two successes (one colliding between the knots), one that
+/// collides at the knots, one not solved and one error.
+fn mixed_row() -> RowAggregate {
+    let runs = vec![
+        planned("a", PolyFly, "", 0, Solved, 4.0, 100, 0.1, 0.05),
+        planned("a", PolyFly, "", 1, Acceptable, 6.0, 200, 0.1, -0.02),
+        planned("a", PolyFly, "", 2, Solved, 3.0, 300, -0.01, -0.03),
+        planned("a", PolyFly, "", 3, MaxIterations, 9.0, 1000, 0.2, 0.2),
+        error("a", PolyFly, "", 4),
+    ];
+    RowAggregate::new("a", PolyFly, "", runs)
+}
+
+#[test]
+fn success_ratio_counts_solved_runs_free_at_the_knots() {
+    let row = mixed_row();
+    assert_eq!(row.successes, 2);
+    assert_eq!(row.continuous_successes, 1);
+    assert_eq!(row.success_ratio(), 2.0 / 5.0);
+    assert!(!row.always_succeeds());
+    // A scene without obstacles has a NaN clearance: free.
+    let free = planned("b", PolyFly, "", 0, Solved, 1.0, 10, f64::NAN, f64::NAN);
+    assert!(free.is_success());
+    assert!(!free.is_continuous_success(), "NaN > 0 is false: not collision-free");
+    assert_eq!(RowAggregate::new("e", PolyFly, "", vec![]).success_ratio(), 0.0);
+}
+
+#[test]
+fn means_are_over_successes_for_t_and_over_planned_runs_for_iterations() {
+    let row = mixed_row();
+    // T and path over the two successes (4 and 6 s).
+    assert_eq!(row.mean_duration_s, Some(5.0));
+    assert_eq!(row.mean_path_length_m, Some(10.0));
+    // Iterations and time over the four runs that planned (the error has none).
+    assert_eq!(row.mean_iterations, Some(400.0));
+    assert_eq!(row.mean_solve_time_s, Some(4.0));
+    // Nothing to average: None; non-finite values are left out.
+    let failed = RowAggregate::new("c", PolyFly, "", vec![error("c", PolyFly, "", 0)]);
+    assert_eq!(failed.mean_duration_s, None);
+    assert_eq!(failed.mean_iterations, None);
+    assert_eq!(mean([1.0, f64::NAN, 3.0, f64::INFINITY]), Some(2.0));
+    assert_eq!(mean([]), None);
+}
+
+/// Two scenes × PolyFly and Single: PolyFly faster on `a`, slower on `b`.
+fn model_table() -> BenchTable {
+    let row = |scene: &str, model, t: [f64; 2], status| {
+        RowAggregate::new(
+            scene,
+            model,
+            "",
+            vec![
+                planned(scene, model, "", 0, status, t[0], 100, 0.1, 0.1),
+                planned(scene, model, "", 1, status, t[1], 300, 0.1, 0.1),
+            ],
+        )
+    };
+    BenchTable::new(
+        vec![
+            row("a", PolyFly, [3.0, 5.0], Solved),
+            row("a", Single, [5.0, 5.0], Solved),
+            row("b", PolyFly, [6.0, 6.0], Solved),
+            row("b", Single, [4.0, 4.0], Solved),
+            row("c", PolyFly, [1.0, 1.0], Solved),
+            row("c", Single, [1.0, 1.0], Infeasible),
+        ],
+        vec![String::new()],
+    )
+}
+
+#[test]
+fn t_improvement_is_relative_to_the_other_model() {
+    let table = model_table();
+    let pa = table.row("a", PolyFly, "").unwrap();
+    let sa = table.row("a", Single, "").unwrap();
+    // (5 − 4) / 5 = +20 %.
+    assert_eq!(t_improvement(pa, sa), Some(20.0));
+    assert_eq!(table.t_improvement_of(pa, Single), Some(20.0));
+    assert_eq!(table.t_improvement_of(sa, PolyFly), None, "only PolyFly rows");
+    // (4 − 6) / 4 = −50 %.
+    let pb = table.row("b", PolyFly, "").unwrap();
+    assert_eq!(table.t_improvement_of(pb, Single), Some(-50.0));
+    // Single never succeeds on c: no improvement.
+    let pc = table.row("c", PolyFly, "").unwrap();
+    assert_eq!(table.t_improvement_of(pc, Single), None);
+    assert_eq!(table.compared_models(), vec![Single]);
+    assert!(!table.is_ablation());
+    assert_eq!(table.reference(), None);
+
+    let c = table.model_comparisons();
+    assert_eq!(c.len(), 1);
+    assert_eq!(c[0].other, Single);
+    assert_eq!(c[0].improvements.len(), 2, "c has no Single success");
+    assert_eq!(c[0].not_slower, 1);
+    assert_eq!(c[0].slower, vec![("b".to_string(), -50.0)]);
+    assert_eq!(c[0].mean_improvement(), Some(-15.0));
+    assert!(table.variant_reports().is_empty());
+    assert!(!table.all_solved());
+    assert!(!table.had_error());
+}
+
+/// One scene × two variants: `x` against the reference `ref`.
+fn variant_table(x_status: PlanStatus) -> BenchTable {
+    let runs = |v: &str, iterations: [usize; 2], status| {
+        RowAggregate::new(
+            "s",
+            PolyFly,
+            v,
+            vec![
+                planned("s", PolyFly, v, 0, status, 4.0, iterations[0], 0.1, -0.1),
+                planned("s", PolyFly, v, 1, status, 4.0, iterations[1], 0.1, 0.1),
+            ],
+        )
+    };
+    BenchTable::new(
+        vec![
+            runs("x", [100, 200], x_status),
+            runs("ref", [300, 300], Solved),
+        ],
+        vec!["x".into(), "ref".into()],
+    )
+}
+
+#[test]
+fn iteration_change_is_against_the_last_variant() {
+    let table = variant_table(Solved);
+    assert!(table.is_ablation());
+    assert_eq!(table.reference(), Some("ref"));
+    let x = table.row("s", PolyFly, "x").unwrap();
+    let r = table.row("s", PolyFly, "ref").unwrap();
+    // (150 − 300) / 300 = −50 %.
+    assert_eq!(iteration_change(x, r), Some(-50.0));
+    assert_eq!(table.iteration_change_of(x), Some(-50.0));
+    assert_eq!(table.iteration_change_of(r), None, "the reference itself");
+
+    let reports = table.variant_reports();
+    assert_eq!(reports.len(), 1);
+    let report = &reports[0];
+    assert_eq!(report.model, PolyFly);
+    assert_eq!(report.summaries.len(), 2);
+    assert!(report.summaries[0].not_always_solved.is_empty());
+    assert_eq!(
+        report.summaries[0].colliding_between_knots,
+        vec![SceneCount {
+            scene: "s".into(),
+            count: 1,
+            runs: 2
+        }]
+    );
+    assert_eq!(report.comparisons.len(), 1);
+    let c = &report.comparisons[0];
+    assert_eq!((c.variant.as_str(), c.reference.as_str()), ("x", "ref"));
+    assert_eq!(c.mean_all_runs(), Some(-50.0));
+    assert_eq!(c.mean_always_solved(), Some(-50.0));
+
+    // When x fails, the change still counts over all runs but not over the solved.
+    let table = variant_table(MaxIterations);
+    let c = &table.variant_reports()[0].comparisons[0];
+    assert_eq!(c.all_runs, vec![-50.0]);
+    assert!(c.always_solved.is_empty());
+    assert_eq!(
+        table.variant_reports()[0].summaries[0].not_always_solved,
+        vec![SceneCount {
+            scene: "s".into(),
+            count: 0,
+            runs: 2
+        }]
+    );
+}
+
+#[test]
+fn failed_runs_are_listed_per_run_and_grouped_by_status_and_kind() {
+    let runs = vec![
+        planned("a", PolyFly, "", 0, MaxIterations, 1.0, 1000, 0.1, 0.1),
+        planned("a", PolyFly, "", 1, Infeasible, 1.0, 340, 0.1, 0.1),
+        planned("a", PolyFly, "", 2, MaxIterations, 1.0, 999, 0.1, 0.1),
+        planned("a", PolyFly, "", 3, Solved, 1.0, 50, -0.2, -0.2),
+        planned("a", PolyFly, "", 4, Solved, 1.0, 50, 0.1, -0.04),
+        error("a", PolyFly, "", 5),
+    ];
+    let table = BenchTable::new(
+        vec![RowAggregate::new("a", PolyFly, "", runs)],
+        vec![String::new()],
+    );
+    assert!(table.had_error());
+    let failed = table.failed_runs();
+    let trials: Vec<usize> = failed.runs.iter().map(|r| r.id.trial).collect();
+    assert_eq!(trials, [0, 1, 2, 3, 5]);
+    let groups: Vec<(&str, FailureKind, Vec<usize>, f64, f64)> = failed
+        .groups
+        .iter()
+        .map(|g| {
+            (
+                g.status.map_or("error", PlanStatus::as_str),
+                g.kind,
+                g.trials.clone(),
+                g.min_value,
+                g.max_value,
+            )
+        })
+        .collect();
+    assert_eq!(groups[0], ("max_iterations", FailureKind::NotSolved, vec![0, 2], 999.0, 1000.0));
+    assert_eq!(groups[1], ("infeasible", FailureKind::NotSolved, vec![1], 340.0, 340.0));
+    assert_eq!(groups[2], ("solved", FailureKind::KnotCollision, vec![3], -0.2, -0.2));
+    assert_eq!(groups[3].0, "error");
+    assert_eq!(groups[3].2, vec![5]);
+    assert!(failed.groups.iter().all(|g| g.row_runs == 6));
+    let cutting = table.colliding_successes();
+    assert_eq!(cutting.runs.len(), 1);
+    assert_eq!(cutting.runs[0].id.trial, 4);
+    assert_eq!(cutting.runs[0].failure.kind, FailureKind::ContinuousCollision);
+    assert_eq!(cutting.runs[0].failure.value, -0.04);
+    assert_eq!(cutting.runs[0].failure.status_name(), "solved");
+}
+
+const SCENE: &str = r#"format = "polyfly-scene/1"
+[start]
+position = [0.0, 0.0, 0.0]
+[goal]
+position = [1.0, 0.0, 0.0]
+[limits]
+position_min = [-1.0, -1.0, 0.0]
+position_max = [2.0, 1.0, 0.5]
+"#;
+
+fn config(trials: usize) -> BenchConfig {
+    let scene = crate::scene::parse_scene(
+        SCENE,
+        Path::new("bench.toml"),
+        crate::scene::SceneSource::Toml,
+    )
+    .unwrap();
+    BenchConfig {
+        scenes: vec![BenchScene {
+            path: "bench.toml".into(),
+            scene,
+        }],
+        models: vec![PolyFly, Single],
+        variants: Variant::product(&[Ablation::parse("guess-weight=0,5").unwrap()]),
+        trials,
+        base: PlanOptions::default(),
+    }
+}
+
+/// Records the runs started and the options they got.
+#[derive(Default)]
+struct Log {
+    started: Vec<String>,
+    finished: usize,
+}
+
+impl BenchObserver for Log {
+    fn run_started(&mut self, id: &RunId) {
+        self.started
+            .push(format!("{} {} {} {}", id.scene, id.model, id.variant, id.trial));
+    }
+    fn run_finished(&mut self, _: &RunRecord) {
+        self.finished += 1;
+    }
+}
+
+#[test]
+fn the_runner_goes_scene_model_variant_trial_and_keeps_failed_runs() {
+    let config = config(2);
+    assert_eq!(config.total_runs(), 8);
+    let mut seen = Vec::new();
+    let mut log = Log::default();
+    let table = run_bench(
+        &config,
+        |_, opts| {
+            seen.push((opts.model, opts.seed, opts.guess_weight));
+            Err(RunError::Other("no back end".into()))
+        },
+        &mut log,
+    )
+    .unwrap();
+    assert_eq!(log.started.len(), 8);
+    assert_eq!(log.finished, 8);
+    assert_eq!(log.started[0], "bench polyfly guess-weight=0 0");
+    assert_eq!(log.started[3], "bench polyfly guess-weight=5 1");
+    assert_eq!(log.started[4], "bench single guess-weight=0 0");
+    assert_eq!(seen[1], (PolyFly, Some(1), Some(0.0)));
+    assert_eq!(seen[7], (Single, Some(1), Some(5.0)));
+    assert_eq!(table.rows.len(), 4);
+    assert!(table.had_error() && !table.all_solved());
+    assert_eq!(table.failed_runs().runs.len(), 8);
+    assert_eq!(table.reference(), Some("guess-weight=5"));
+}
+
+#[test]
+fn an_invalid_option_or_a_missing_guess_stops_the_runner() {
+    let stop = run_bench(
+        &config(1),
+        |_, _| {
+            Err(RunError::Plan(PlanError::InvalidOption {
+                option: "time_weight",
+                reason: "-1 is not a finite number ≥ 0".into(),
+            }))
+        },
+        &mut Quiet,
+    )
+    .unwrap_err();
+    assert!(matches!(stop, BenchError::InvalidOption(_)), "{stop}");
+    let stop = run_bench(
+        &config(1),
+        |_, _| {
+            Err(RunError::Plan(PlanError::Guess(GuessError::NoPath {
+                resolution: 0.1,
+                clearance: 0.2,
+            })))
+        },
+        &mut Quiet,
+    )
+    .unwrap_err();
+    assert!(stop.to_string().starts_with("bench.toml: "), "{stop}");
+    assert!(stop.to_string().contains("planner.guess.clearance"), "{stop}");
+    let stop = run_bench(&config(0), |_, _| unreachable!(), &mut Quiet).unwrap_err();
+    assert!(matches!(stop, BenchError::Empty("0 trials")), "{stop}");
+}
