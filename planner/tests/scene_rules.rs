@@ -797,21 +797,23 @@ fn a_missing_guess_table_is_reported_at_the_planner_table() {
 /// Every bundled scene is far inside the limits (the docs' table quotes these numbers).
 #[test]
 fn bundled_scenes_are_far_inside_the_size_limits() {
-    use polyfly_planner::scene::{astar_grid_cells, collision_blocks, MAX_ASTAR_CELLS};
+    use polyfly_planner::scene::{astar_blocking_work, astar_grid_cells, collision_blocks};
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
-    let mut seen = 0;
+    let (mut knots, mut blocks, mut cells, mut work, mut seen) = (0, 0, 0.0_f64, 0.0_f64, 0);
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
             continue;
         }
         let s = load_scene(&path).unwrap();
-        let cells = astar_grid_cells(&s);
-        assert!(s.planner.knots <= 60, "{}", path.display());
-        assert!(collision_blocks(s.planner.knots, s.obstacles.len()) <= 1_440);
-        assert!(cells[0] * cells[1] <= 4_000.0, "{}: {cells:?}", path.display());
-        assert!(cells[0] * cells[1] * 1e4 <= MAX_ASTAR_CELLS);
+        let c = astar_grid_cells(&s);
+        knots = knots.max(s.planner.knots);
+        blocks = blocks.max(collision_blocks(s.planner.knots, s.obstacles.len()));
+        cells = cells.max(c[0] * c[1]);
+        work = work.max(astar_blocking_work(&s));
         seen += 1;
     }
     assert!(seen >= 12);
+    assert_eq!((knots, blocks, cells), (100, 1_800, 3_600.0));
+    assert!(work <= 1e5, "{work}");
 }

@@ -19,7 +19,7 @@ pub use error::{RestCollision, SceneError};
 pub use load::{load_scene, parse_scene};
 pub use locate::SceneSource;
 pub use size::{
-    astar_grid_cells, check_problem_size, collision_blocks, SizeLimitError, MAX_ASTAR_BLOCKING_WORK,
+    astar_blocking_work, astar_grid_cells, check_problem_size, collision_blocks, SizeLimitError, MAX_ASTAR_BLOCKING_WORK,
     MAX_ASTAR_CELLS, MAX_COLLISION_BLOCKS, MAX_KNOTS, ROBOT_PARTS,
 };
 

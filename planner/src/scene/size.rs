@@ -3,8 +3,8 @@
 //! of aborting on a failed allocation or running without output.
 //!
 //! The limits, with their reasons, are stated in `docs/scene-format.md` ("Size
-//! limits"). Each leaves a wide margin above the bundled scenes (N ≤ 60, ≤ 8
-//! obstacles, ≤ 4 000 grid cells) and a wide margin below what breaks.
+//! limits"). Each leaves a wide margin above the bundled scenes (N ≤ 100, ≤ 1 800
+//! collision blocks, ≤ 3 600 grid cells) and a wide margin below what breaks.
 
 use std::fmt;
 
@@ -172,7 +172,7 @@ pub fn check_problem_size(scene: &Scene) -> Result<(), SizeLimitError> {
         return Err(SizeLimitError::AStarGridTooLarge { cells, resolution });
     }
     let clearance = scene.guess.clearance;
-    let work = astar_blocking_work(scene, total);
+    let work = astar_blocking_work(scene);
     if !(work <= MAX_ASTAR_BLOCKING_WORK) {
         return Err(SizeLimitError::AStarBlockingTooLarge {
             work,
@@ -183,11 +183,15 @@ pub fn check_problem_size(scene: &Scene) -> Result<(), SizeLimitError> {
     Ok(())
 }
 
-/// The estimate of [`MAX_ASTAR_BLOCKING_WORK`] for a grid of `total` cells: an upper
-/// bound of the outline points of each footprint (its bounding-box perimeter every
-/// 0.1 m, plus one point per vertex) × the cells tested around each point, plus the
-/// cells tested for lying inside the footprint.
-fn astar_blocking_work(scene: &Scene, total: f64) -> f64 {
+/// The estimate that [`MAX_ASTAR_BLOCKING_WORK`] bounds: an upper bound of the outline
+/// points of each footprint (its bounding-box perimeter every 0.1 m, plus one point per
+/// vertex) × the cells tested around each point (at most the grid), plus the cells
+/// tested for lying inside the footprint.
+pub fn astar_blocking_work(scene: &Scene) -> f64 {
+    let total = {
+        let cells = astar_grid_cells(scene);
+        cells[0] * cells[1]
+    };
     let res = scene.guess.resolution;
     let side = 2.0 * scene.guess.clearance / res + 4.0;
     let window = (side * side).min(total);
