@@ -469,7 +469,11 @@ fn too_many_collision_blocks_exit_4_naming_the_knots() {
     let out = polyfly(&["check".into(), bad.to_string_lossy().into_owned()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(4), "{err}");
-    let line = many.lines().position(|l| l.contains("knots = 6000")).unwrap() + 1;
+    let line = many
+        .lines()
+        .position(|l| l.contains("knots = 6000"))
+        .unwrap()
+        + 1;
     let want = format!("{}:{line}: key `planner.knots`", bad.display());
     assert!(err.contains(&want), "`{err}` lacks `{want}`");
     assert!(

@@ -724,7 +724,10 @@ fn collision_blocks_above_the_limit() {
         &text,
         "planner.knots",
         &format!("knots = {most}"),
-        &format!("12 obstacles = {} collision blocks", most * ROBOT_PARTS * 12),
+        &format!(
+            "12 obstacles = {} collision blocks",
+            most * ROBOT_PARTS * 12
+        ),
     );
 }
 

@@ -22,9 +22,9 @@
 //! parsing); a value that starts with a minus (`bound_push -1`) is an option value,
 //! not a flag.
 
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use polyfly::solver::ampl::sol::{Outcome, SolFile};
 use polyfly::solver::ampl::{read_nl_file, write_nl, AmplProblem, NlFormat, NlModel};
-use clap::{Args, Parser, Subcommand, ValueEnum};
 use polyfly::solver::{OutputSink, Settings, SolveStatus, Solver};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -44,7 +44,6 @@ also read from the environment variable polyfly_nlp_options; objno=K picks objec
 #[command(
     name = "polyfly-nlp",
     version,
-    about,
     disable_version_flag = true,
     args_conflicts_with_subcommands = true,
     subcommand_negates_reqs = true,

@@ -78,7 +78,9 @@ fn ablations_of(args: &BenchArgs) -> Result<Vec<Ablation>, String> {
             AblationKey::VelocityInit if args.guess.velocity_init.is_some() => {
                 Some("--velocity-init")
             }
-            AblationKey::VelocityInit => args.guess.no_velocity_init.then_some("--no-velocity-init"),
+            AblationKey::VelocityInit => {
+                args.guess.no_velocity_init.then_some("--no-velocity-init")
+            }
             AblationKey::Duals => args.guess.cold_duals.then_some("--cold-duals"),
             AblationKey::TimeWeight => None,
         };

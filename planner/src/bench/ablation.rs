@@ -231,10 +231,17 @@ mod tests {
         assert_eq!(a.key, AblationKey::VelocityInit);
         let labels: Vec<&str> = a.values.iter().map(|(l, _)| l.as_str()).collect();
         assert_eq!(labels, ["on", "off", "paper"]);
-        assert_eq!(a.values[1].1, Setting::VelocityInit(Some(VelocityInit::Zero)));
-        assert!(Ablation::parse("wind=1").unwrap_err().contains("unknown key `wind`"));
+        assert_eq!(
+            a.values[1].1,
+            Setting::VelocityInit(Some(VelocityInit::Zero))
+        );
+        assert!(Ablation::parse("wind=1")
+            .unwrap_err()
+            .contains("unknown key `wind`"));
         assert!(Ablation::parse("duals=hot").unwrap_err().contains("hot"));
-        assert!(Ablation::parse("guess-weight=1,").unwrap_err().contains("empty"));
+        assert!(Ablation::parse("guess-weight=1,")
+            .unwrap_err()
+            .contains("empty"));
         assert_eq!(
             Ablation::parse("time-weight=1,-2").unwrap().invalid_value(),
             Some("time-weight=-2".to_string())
@@ -247,7 +254,10 @@ mod tests {
             Ablation::parse("guess-weight=0,5").unwrap(),
             Ablation::parse("duals=warm,cold").unwrap(),
         ];
-        let labels: Vec<String> = Variant::product(&axes).into_iter().map(|v| v.label).collect();
+        let labels: Vec<String> = Variant::product(&axes)
+            .into_iter()
+            .map(|v| v.label)
+            .collect();
         assert_eq!(
             labels,
             [

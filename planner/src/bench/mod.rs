@@ -26,9 +26,8 @@ use std::path::PathBuf;
 pub use ablation::{Ablation, AblationKey, Setting, Variant, TABLE_2_ABLATION, TABLE_3_ABLATION};
 pub use record::{Failure, FailureKind, RunId, RunMetrics, RunOutcome, RunRecord};
 pub use table::{
-    iteration_change, mean, t_improvement, BenchTable, FailureGroup, ListedRun,
-    ModelComparison, ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison,
-    VariantSummary,
+    iteration_change, mean, t_improvement, BenchTable, FailureGroup, ListedRun, ModelComparison,
+    ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison, VariantSummary,
 };
 
 use crate::guess::GuessError;
@@ -37,8 +36,11 @@ use crate::plan::{Plan, PlanError, PlanOptions};
 use crate::scene::Scene;
 
 /// The models of the paper's Table I, in its order.
-pub const TABLE_1_MODELS: [RobotModel; 3] =
-    [RobotModel::PolyFly, RobotModel::Single, RobotModel::Agnostic];
+pub const TABLE_1_MODELS: [RobotModel; 3] = [
+    RobotModel::PolyFly,
+    RobotModel::Single,
+    RobotModel::Agnostic,
+];
 
 /// A scene of the benchmark and the file it came from (named in errors).
 #[derive(Debug, Clone)]

@@ -49,7 +49,11 @@ impl RowAggregate {
         variant: impl Into<String>,
         runs: Vec<RunRecord>,
     ) -> Self {
-        let ok = || runs.iter().filter(|r| r.is_success()).filter_map(|r| r.metrics());
+        let ok = || {
+            runs.iter()
+                .filter(|r| r.is_success())
+                .filter_map(|r| r.metrics())
+        };
         let all = || runs.iter().filter_map(|r| r.metrics());
         RowAggregate {
             successes: runs.iter().filter(|r| r.is_success()).count(),
@@ -467,11 +471,17 @@ impl BenchTable {
 
     /// Every run solved or acceptable.
     pub fn all_solved(&self) -> bool {
-        self.rows.iter().flat_map(|r| &r.runs).all(RunRecord::is_solved)
+        self.rows
+            .iter()
+            .flat_map(|r| &r.runs)
+            .all(RunRecord::is_solved)
     }
 
     /// Some run could not start (the planner returned an error).
     pub fn had_error(&self) -> bool {
-        self.rows.iter().flat_map(|r| &r.runs).any(RunRecord::is_error)
+        self.rows
+            .iter()
+            .flat_map(|r| &r.runs)
+            .any(RunRecord::is_error)
     }
 }

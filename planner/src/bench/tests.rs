@@ -80,8 +80,14 @@ fn success_ratio_counts_solved_runs_free_at_the_knots() {
     // A scene without obstacles has a NaN clearance: free.
     let free = planned("b", PolyFly, "", 0, Solved, 1.0, 10, f64::NAN, f64::NAN);
     assert!(free.is_success());
-    assert!(!free.is_continuous_success(), "NaN > 0 is false: not collision-free");
-    assert_eq!(RowAggregate::new("e", PolyFly, "", vec![]).success_ratio(), 0.0);
+    assert!(
+        !free.is_continuous_success(),
+        "NaN > 0 is false: not collision-free"
+    );
+    assert_eq!(
+        RowAggregate::new("e", PolyFly, "", vec![]).success_ratio(),
+        0.0
+    );
 }
 
 #[test]
@@ -135,7 +141,11 @@ fn t_improvement_is_relative_to_the_other_model() {
     // (5 − 4) / 5 = +20 %.
     assert_eq!(t_improvement(pa, sa), Some(20.0));
     assert_eq!(table.t_improvement_of(pa, Single), Some(20.0));
-    assert_eq!(table.t_improvement_of(sa, PolyFly), None, "only PolyFly rows");
+    assert_eq!(
+        table.t_improvement_of(sa, PolyFly),
+        None,
+        "only PolyFly rows"
+    );
     // (4 − 6) / 4 = −50 %.
     let pb = table.row("b", PolyFly, "").unwrap();
     assert_eq!(table.t_improvement_of(pb, Single), Some(-50.0));
@@ -258,16 +268,34 @@ fn failed_runs_are_listed_per_run_and_grouped_by_status_and_kind() {
             )
         })
         .collect();
-    assert_eq!(groups[0], ("max_iterations", FailureKind::NotSolved, vec![0, 2], 999.0, 1000.0));
-    assert_eq!(groups[1], ("infeasible", FailureKind::NotSolved, vec![1], 340.0, 340.0));
-    assert_eq!(groups[2], ("solved", FailureKind::KnotCollision, vec![3], -0.2, -0.2));
+    assert_eq!(
+        groups[0],
+        (
+            "max_iterations",
+            FailureKind::NotSolved,
+            vec![0, 2],
+            999.0,
+            1000.0
+        )
+    );
+    assert_eq!(
+        groups[1],
+        ("infeasible", FailureKind::NotSolved, vec![1], 340.0, 340.0)
+    );
+    assert_eq!(
+        groups[2],
+        ("solved", FailureKind::KnotCollision, vec![3], -0.2, -0.2)
+    );
     assert_eq!(groups[3].0, "error");
     assert_eq!(groups[3].2, vec![5]);
     assert!(failed.groups.iter().all(|g| g.row_runs == 6));
     let cutting = table.colliding_successes();
     assert_eq!(cutting.runs.len(), 1);
     assert_eq!(cutting.runs[0].id.trial, 4);
-    assert_eq!(cutting.runs[0].failure.kind, FailureKind::ContinuousCollision);
+    assert_eq!(
+        cutting.runs[0].failure.kind,
+        FailureKind::ContinuousCollision
+    );
     assert_eq!(cutting.runs[0].failure.value, -0.04);
     assert_eq!(cutting.runs[0].failure.status_name(), "solved");
 }
@@ -310,8 +338,10 @@ struct Log {
 
 impl BenchObserver for Log {
     fn run_started(&mut self, id: &RunId) {
-        self.started
-            .push(format!("{} {} {} {}", id.scene, id.model, id.variant, id.trial));
+        self.started.push(format!(
+            "{} {} {} {}",
+            id.scene, id.model, id.variant, id.trial
+        ));
     }
     fn run_finished(&mut self, _: &RunRecord) {
         self.finished += 1;
@@ -372,7 +402,10 @@ fn an_invalid_option_or_a_missing_guess_stops_the_runner() {
     )
     .unwrap_err();
     assert!(stop.to_string().starts_with("bench.toml: "), "{stop}");
-    assert!(stop.to_string().contains("planner.guess.clearance"), "{stop}");
+    assert!(
+        stop.to_string().contains("planner.guess.clearance"),
+        "{stop}"
+    );
     let stop = run_bench(&config(0), |_, _| unreachable!(), &mut Quiet).unwrap_err();
     assert!(matches!(stop, BenchError::Empty("0 trials")), "{stop}");
 }

@@ -83,7 +83,12 @@ impl Checker<'_> {
         v.ok_or_else(|| self.invalid(key, "is required"))
     }
 
-    pub(crate) fn scalar_or_vector(&self, key: &str, v: Option<ScalarOrVector>, default: f64) -> R<Vec3> {
+    pub(crate) fn scalar_or_vector(
+        &self,
+        key: &str,
+        v: Option<ScalarOrVector>,
+        default: f64,
+    ) -> R<Vec3> {
         match v {
             None => Ok([default; 3]),
             Some(ScalarOrVector::Scalar(x)) => Ok([self.positive(key, x)?; 3]),

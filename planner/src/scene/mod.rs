@@ -19,8 +19,8 @@ pub use error::{RestCollision, SceneError};
 pub use load::{load_scene, parse_scene};
 pub use locate::SceneSource;
 pub use size::{
-    astar_blocking_work, astar_grid_cells, check_problem_size, collision_blocks, SizeLimitError, MAX_ASTAR_BLOCKING_WORK,
-    MAX_ASTAR_CELLS, MAX_COLLISION_BLOCKS, MAX_KNOTS, ROBOT_PARTS,
+    astar_blocking_work, astar_grid_cells, check_problem_size, collision_blocks, SizeLimitError,
+    MAX_ASTAR_BLOCKING_WORK, MAX_ASTAR_CELLS, MAX_COLLISION_BLOCKS, MAX_KNOTS, ROBOT_PARTS,
 };
 
 /// A 3-vector (x, y, z) in the world frame unless said otherwise.

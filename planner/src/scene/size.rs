@@ -132,9 +132,7 @@ impl std::error::Error for SizeLimitError {}
 
 /// N × [`ROBOT_PARTS`] × obstacles, saturating.
 pub fn collision_blocks(knots: usize, obstacles: usize) -> usize {
-    knots
-        .saturating_mul(ROBOT_PARTS)
-        .saturating_mul(obstacles)
+    knots.saturating_mul(ROBOT_PARTS).saturating_mul(obstacles)
 }
 
 /// Cells of the A* grid along x and y, as the A* builds it:
