@@ -389,7 +389,8 @@ fn maze_2_with_obstacles(extra: usize) -> String {
 fn problems_too_large_for_memory_exit_4_naming_the_key_and_the_limit() {
     let base = maze_2_with_obstacles(0);
     // (what, replace, by, key, needle of the reported line, words of the message)
-    let cases: [(&str, &str, &str, &str, &str, &[&str]); 4] = [
+    type Case<'a> = (&'a str, &'a str, &'a str, &'a str, &'a str, &'a [&'a str]);
+    let cases: [Case<'_>; 4] = [
         (
             "A* grid",
             "resolution = 0.1",

@@ -136,8 +136,10 @@ impl RunRecord {
     /// The paper's success: solved (or acceptable) and collision-free at the knots
     /// (a NaN clearance, a scene without obstacles, counts as free).
     pub fn is_success(&self) -> bool {
-        self.metrics()
-            .is_some_and(|m| m.status.is_success() && !(m.min_clearance_knots_m <= 0.0))
+        self.metrics().is_some_and(|m| {
+            let c = m.min_clearance_knots_m;
+            m.status.is_success() && (c.is_nan() || c > 0.0)
+        })
     }
 
     /// A success that is also collision-free over the continuous trajectory.

@@ -9,6 +9,7 @@ use super::*;
 use crate::plan::PlanStatus;
 
 /// A planned run: status, T, iterations, knot and continuous clearances.
+#[allow(clippy::too_many_arguments)]
 fn planned(
     scene: &str,
     model: RobotModel,

@@ -20,12 +20,13 @@ pub const ROBOT_PARTS: usize = 3;
 
 /// Largest number of OBCA collision blocks N × [`ROBOT_PARTS`] × obstacles. Each block
 /// adds the obstacle's rows + 6 multipliers, 5 constraint rows and their Jacobian and
-/// Hessian entries; the limit keeps the NLP, its KKT matrix and the LDLᵀ factor well
-/// inside 24 GiB (see `docs/scene-format.md` for the measurement).
+/// Hessian entries: ≈ 23 kB per block measured (NLP, KKT matrix, LDLᵀ factor, audit),
+/// so ≈ 7 GB at this limit, a factor 3 inside 24 GiB (see `docs/scene-format.md`).
 pub const MAX_COLLISION_BLOCKS: usize = 300_000;
 
-/// Largest number of A* grid cells (x cells × y cells). The search keeps ≈ 26 bytes
-/// per cell plus its open list: at most a few GiB at this limit.
+/// Largest number of A* grid cells (x cells × y cells). The search keeps 26 bytes per
+/// cell plus its open list: ≈ 3 GB at this limit (measured 0.97 GB for a search that
+/// exhausted 2·10⁷ cells of a 4·10⁷-cell grid).
 pub const MAX_ASTAR_CELLS: f64 = 1e8;
 
 /// Largest estimated number of (outline point, grid cell) distance tests when the A*
@@ -165,13 +166,13 @@ pub fn check_problem_size(scene: &Scene) -> Result<(), SizeLimitError> {
     let resolution = scene.guess.resolution;
     let cells = astar_grid_cells(scene);
     let total = cells[0] * cells[1];
-    // `!(<=)` also refuses a NaN count.
-    if !(total <= MAX_ASTAR_CELLS) {
+    // A NaN count is refused too.
+    if total.is_nan() || total > MAX_ASTAR_CELLS {
         return Err(SizeLimitError::AStarGridTooLarge { cells, resolution });
     }
     let clearance = scene.guess.clearance;
     let work = astar_blocking_work(scene);
-    if !(work <= MAX_ASTAR_BLOCKING_WORK) {
+    if work.is_nan() || work > MAX_ASTAR_BLOCKING_WORK {
         return Err(SizeLimitError::AStarBlockingTooLarge {
             work,
             clearance,
