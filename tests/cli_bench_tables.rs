@@ -417,3 +417,41 @@ fn table_2_numbers_are_the_means_of_the_runs() {
     // Without the guess cost the optimiser lands elsewhere: another objective.
     assert_ne!(runs[0]["objective"], runs[2]["objective"]);
 }
+
+/// Table I with real solves: the % T improvement cells are those of the means, and the
+/// direction summary under the table counts the scenes where both models succeed.
+#[test]
+fn table_1_summary_compares_polyfly_with_each_other_model() {
+    let out = polyfly(&["bench", "scenes/maze_7.toml", "--table", "1", "--markdown"]);
+    let text = stdout(&out);
+    let (header, rows) = markdown_table(&text);
+    let t = column(&header, "T (s)");
+    let success = column(&header, "success");
+    for (i, other) in ["single", "agnostic"].iter().enumerate() {
+        let cell = &rows[0][column(&header, &format!("% T impr. vs {other}"))];
+        let both = rows[0][success] == "1/1" && rows[i + 1][success] == "1/1";
+        let head = format!("- T polyfly <= T {other} on ");
+        let tail = format!(
+            " of the {} scenes where both succeed; mean % T improvement",
+            usize::from(both)
+        );
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&head))
+            .unwrap_or_else(|| panic!("no `{head}` line in:\n{text}"));
+        assert!(line.contains(&tail), "`{tail}` not in `{line}`");
+        if both {
+            let (p, o): (f64, f64) = (rows[0][t].parse().unwrap(), rows[i + 1][t].parse().unwrap());
+            let expected: f64 = cell.parse().unwrap();
+            // The cell is of the unrounded means: within the rounding of the T cells.
+            assert!((100.0 * (o - p) / o - expected).abs() < 0.1, "{text}");
+        } else {
+            assert_eq!(cell, "-", "{text}");
+        }
+        // Only PolyFly rows have the improvement cells.
+        assert_eq!(
+            rows[i + 1][column(&header, &format!("% T impr. vs {other}"))],
+            ""
+        );
+    }
+}
