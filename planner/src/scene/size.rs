@@ -196,8 +196,12 @@ pub fn astar_blocking_work(scene: &Scene) -> f64 {
     let window = (side * side).min(total);
     let mut work = 0.0;
     for o in &scene.obstacles {
+        // A loaded scene's obstacles are valid polytopes, with vertices.
         let Ok(poly) = o.polytope() else { continue };
         let vertices = poly.vertices();
+        if vertices.is_empty() {
+            continue;
+        }
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for v in vertices {
             for k in 0..2 {
