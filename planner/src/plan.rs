@@ -324,6 +324,12 @@ fn effective_scene(scene: &Scene, opts: &PlanOptions) -> Result<Scene, PlanError
             });
         }
         s.planner.knots = n;
+        if let Err(e) = crate::scene::check_problem_size(&s) {
+            return Err(PlanError::InvalidOption {
+                option: "knots",
+                reason: e.to_string(),
+            });
+        }
     }
     if let Some(w) = opts.guess_weight {
         if !(w.is_finite() && w >= 0.0) {
@@ -827,7 +833,7 @@ impl Trajectory {
                 dtc = dtc.max(((h - self.dts[k - 1]).abs() - d.dt_max_change).max(0.0));
             }
         }
-        // State box at every knot 0..=N, as the independent audit checks it.
+        // State box at every knot 0..=N (every knot is checked, the last included).
         for k in 0..=n {
             let (p, v, a) = (self.positions[k], self.velocities[k], self.accelerations[k]);
             for j in 0..3 {
