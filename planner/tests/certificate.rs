@@ -11,18 +11,22 @@ use polyfly_planner::scene::{parse_scene, Scene, SceneSource};
 use proptest::prelude::*;
 use std::path::Path;
 
+/// A scene with one box (start and goal far from it, so that it loads); the
+/// trajectories below start at the origin whatever the scene's start.
 fn scene_with_box(center: [f64; 3], size: [f64; 3]) -> Scene {
     let text = format!(
         r#"
 format = "polyfly-scene/1"
 name = "one_box"
 [start]
-position = [0.0, 0.0, 0.0]
+position = [-2.8, -2.8, -2.8]
 [goal]
-position = [2.0, 0.0, 0.0]
+position = [4.8, 2.8, 2.0]
 [limits]
 position_min = [-3.0, -3.0, -3.0]
 position_max = [5.0, 3.0, 3.0]
+[planner]
+margin = 0.0
 [[obstacle]]
 name = "box"
 center = [{}, {}, {}]
