@@ -233,7 +233,6 @@ pub fn clearance_report_with(
     refine_to: f64,
     list_below: f64,
 ) -> ClearanceReport {
-    let t_start = std::time::Instant::now();
     let parts = true_parts(&scene.robot.params());
     let motion = Motion {
         p: positions,
@@ -283,7 +282,6 @@ pub fn clearance_report_with(
         .iter()
         .map(|p| p.continuous_m)
         .fold(f64::INFINITY, f64::min);
-    let t_sampled = t_start.elapsed().as_secs_f64();
     let refine_to = sampled_min.max(refine_to);
     let certs: Vec<(f64, Vec<StepDip>, usize)> = jobs
         .par_iter()
@@ -305,13 +303,6 @@ pub fn clearance_report_with(
         .iter()
         .map(|p| p.certified_m)
         .fold(f64::INFINITY, f64::min);
-    if std::env::var_os("POLYFLY_DEBUG_SAFETY").is_some() {
-        eprintln!(
-            "clearance: sampled {:.3} s, certificate {:.3} s",
-            t_sampled,
-            t_start.elapsed().as_secs_f64() - t_sampled
-        );
-    }
     ClearanceReport {
         certified_m,
         dips,

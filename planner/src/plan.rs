@@ -594,17 +594,6 @@ pub fn solve_prepared_with<E>(
                 }
             }
         }
-        if std::env::var_os("POLYFLY_DEBUG_SAFETY").is_some() {
-            eprintln!(
-                "round {rounds}: T {:.4} certified {:.4} sampled {:.4} dips {} -> interior {} ({:?})",
-                traj.dts.iter().sum::<f64>(),
-                clearance.certified_m,
-                clearance.min_continuous_m,
-                clearance.dips.len(),
-                interior.len(),
-                &clearance.dips[..clearance.dips.len().min(4)]
-            );
-        }
         if interior.len() == before {
             break (traj, clearance);
         }
