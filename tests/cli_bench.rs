@@ -48,7 +48,19 @@ fn json_prints_one_object_per_run() {
     for r in &runs {
         assert_eq!(r["iterations"], 3);
         assert_eq!(r["status"], "max_iterations");
-        assert_eq!(r.as_object().unwrap().len(), 11, "{r}");
+        // The 11 keys of the contract and the 7 of continuous safety.
+        assert_eq!(r.as_object().unwrap().len(), 18, "{r}");
+        for key in [
+            "certified_clearance_m",
+            "margin_certified",
+            "continuous_bound_violation",
+            "solver_time_s",
+            "total_time_s",
+            "safety",
+            "safety_rounds",
+        ] {
+            assert!(r.get(key).is_some(), "{key} missing: {r}");
+        }
     }
     // Trial 1 starts from a perturbed guess: another iterate than trial 0.
     assert_ne!(runs[0]["objective"], runs[1]["objective"]);

@@ -67,7 +67,7 @@ fn floats(v: &Value) -> Vec<f64> {
     serde_json::from_value(v.clone()).unwrap()
 }
 
-const SUMMARY_KEYS: [&str; 11] = [
+const SUMMARY_KEYS: [&str; 18] = [
     "scene",
     "model",
     "status",
@@ -79,6 +79,13 @@ const SUMMARY_KEYS: [&str; 11] = [
     "min_clearance_knots_m",
     "min_clearance_continuous_m",
     "collision_free",
+    "certified_clearance_m",
+    "margin_certified",
+    "continuous_bound_violation",
+    "solver_time_s",
+    "total_time_s",
+    "safety",
+    "safety_rounds",
 ];
 
 /// Checks trajectory.json against the summary and itself; returns N.
@@ -228,10 +235,18 @@ fn plan_json_and_out_files() {
         3
     };
     assert_eq!(out.status.code(), Some(expected_code), "status {status}");
+    // Decided by the certificate, which is never above the sampled minimum.
+    let certified = summary["certified_clearance_m"]
+        .as_f64()
+        .unwrap_or(f64::INFINITY);
+    let sampled = summary["min_clearance_continuous_m"]
+        .as_f64()
+        .unwrap_or(f64::INFINITY);
     assert_eq!(
         summary["collision_free"].as_bool().unwrap(),
-        summary["min_clearance_continuous_m"].as_f64().unwrap() > 0.0
+        certified > 0.0
     );
+    assert!(certified <= sampled, "{summary}");
     let n = check_trajectory_json(&out_dir, &summary);
     assert_eq!(n, 20);
     check_trajectory_csv(&out_dir, expected_code == 0);

@@ -541,7 +541,10 @@ pub fn solve_prepared_with<E>(
     let floor = data.margin - CONTINUOUS_TOLERANCE;
     let (traj, clearance) = loop {
         let traj = Trajectory::from_x(&layout, &result.x);
-        if !continuous {
+        // The paper's formulation, or a solve that did not converge: the report
+        // refined at the sampled minimum only (a tight certificate of a trajectory
+        // that cuts through obstacles everywhere would cost bisections without end).
+        if !continuous || !result.status.is_success() {
             let clearance = report(&traj, f64::NEG_INFINITY, f64::NEG_INFINITY);
             break (traj, clearance);
         }
@@ -553,10 +556,10 @@ pub fn solve_prepared_with<E>(
             floor
         };
         let mut clearance = report(&traj, f64::NEG_INFINITY, list_below);
-        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS || !result.status.is_success() {
+        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS {
             clearance = report(&traj, floor, floor);
         }
-        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS || !result.status.is_success() {
+        if clearance.dips.is_empty() || rounds > MAX_SAFETY_ROUNDS {
             break (traj, clearance);
         }
         let before = interior.len();
