@@ -1,10 +1,16 @@
 //! The model ablations: PolySingle cannot pass the narrow gaps; the
 //! orientation-agnostic plan of ceiling_floor collides once the quadrotor box is
-//! turned, and PolyFly's does not.
+//! turned, and PolyFly's does not. These are the paper's ablations, run with the
+//! paper's formulation (`--safety knots`).
 
 mod solve_common;
 use polyfly_planner::nlp::RobotModel;
-use solve_common::{planned, scene, summary};
+use polyfly_planner::scene::Safety;
+use solve_common::{planned_with, scene, summary};
+
+fn planned(name: &str, model: RobotModel) -> polyfly_planner::plan::Plan {
+    planned_with(name, model, Safety::Knots)
+}
 
 fn assert_single_fails(name: &str) {
     let margin = scene(name).planner.margin;
