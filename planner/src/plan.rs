@@ -797,6 +797,12 @@ impl Trajectory {
             .collect()
     }
 
+    /// The payload state `[p, v, a]` at knot `k`.
+    fn state(&self, k: usize) -> [f64; 9] {
+        let (p, v, a) = (self.positions[k], self.velocities[k], self.accelerations[k]);
+        [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]]
+    }
+
     fn feasibility(&self, d: &NlpData) -> FeasibilityReport {
         let n = self.dts.len();
         let mut dyn_def: f64 = 0.0;
@@ -805,14 +811,8 @@ impl Trajectory {
         let over = |v: f64, lo: f64, hi: f64| (lo - v).max(v - hi).max(0.0);
         for k in 0..n {
             let h = self.dts[k];
-            let (p, v, a, u) = (
-                self.positions[k],
-                self.velocities[k],
-                self.accelerations[k],
-                self.jerks[k],
-            );
-            let start = [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]];
-            let end = zoh_step(&start, &u, h);
+            let u = self.jerks[k];
+            let end = zoh_step(&self.state(k), &u, h);
             for j in 0..3 {
                 dyn_def = dyn_def
                     .max((self.positions[k + 1][j] - end[j]).abs())
@@ -876,13 +876,8 @@ impl Trajectory {
         let over = |v: f64, lo: f64, hi: f64| (lo - v).max(v - hi).max(0.0);
         let mut worst: f64 = 0.0;
         for (k, &h) in self.dts.iter().enumerate() {
-            let (p, v, a, u) = (
-                self.positions[k],
-                self.velocities[k],
-                self.accelerations[k],
-                self.jerks[k],
-            );
-            let start = [p[0], p[1], p[2], v[0], v[1], v[2], a[0], a[1], a[2]];
+            let (start, u) = (self.state(k), self.jerks[k]);
+            let (v, a) = (self.velocities[k], self.accelerations[k]);
             for j in 0..3 {
                 let mut times = Vec::with_capacity(3);
                 if u[j] != 0.0 {

@@ -132,35 +132,11 @@ impl Layout {
                 rows.push(RowKind::DtChange(k));
             }
             let first = blocks.len();
-            for (m, obstacle) in data.obstacles.iter().enumerate() {
-                if !active(k, m) {
-                    continue;
-                }
-                for part in 0..data.parts.len() {
-                    let index = blocks.len();
-                    let lam_o = next;
-                    next += obstacle.normals.len();
-                    let lam_b = next;
-                    next += 6;
-                    let row = rows.len();
-                    rows.push(RowKind::Dist(index));
-                    rows.extend((0..3).map(|j| RowKind::Rot(index, j)));
-                    rows.push(RowKind::Norm(index));
-                    blocks.push(CollisionBlock {
-                        knot: k,
-                        fraction: 0.0,
-                        obstacle: m,
-                        part,
-                        lam_o,
-                        lam_b,
-                        row,
-                    });
-                }
-            }
-            for sample in interior.iter().filter(|s| s.step == k) {
+            // One block: its multipliers in this stage, its 5 rows in order.
+            let mut push_block = |fraction: f64, obstacle: usize, part: usize| {
                 let index = blocks.len();
                 let lam_o = next;
-                next += data.obstacles[sample.obstacle].normals.len();
+                next += data.obstacles[obstacle].normals.len();
                 let lam_b = next;
                 next += 6;
                 let row = rows.len();
@@ -169,13 +145,23 @@ impl Layout {
                 rows.push(RowKind::Norm(index));
                 blocks.push(CollisionBlock {
                     knot: k,
-                    fraction: sample.fraction,
-                    obstacle: sample.obstacle,
-                    part: sample.part,
+                    fraction,
+                    obstacle,
+                    part,
                     lam_o,
                     lam_b,
                     row,
                 });
+            };
+            for m in 0..data.obstacles.len() {
+                if active(k, m) {
+                    for part in 0..data.parts.len() {
+                        push_block(0.0, m, part);
+                    }
+                }
+            }
+            for sample in interior.iter().filter(|s| s.step == k) {
+                push_block(sample.fraction, sample.obstacle, sample.part);
             }
             knot_blocks.push(first..blocks.len());
             rows.extend((0..9).map(|j| RowKind::Dyn(j, k)));
