@@ -59,6 +59,21 @@ pub struct PoseJet<const K: usize> {
 }
 
 impl<const K: usize> PoseJet<K> {
+    /// The identity pose at the origin with no `θ` dependence (a placeholder
+    /// before the first evaluation).
+    pub fn identity() -> Self {
+        PoseJet {
+            translation: [0.0; 3],
+            d_translation: [[0.0; K]; 3],
+            dd_translation: [[[0.0; K]; K]; 3],
+            rotation: crate::vec3::identity(),
+            d_rotation: [[[0.0; K]; 3]; 3],
+            dd_rotation: [[[[0.0; K]; K]; 3]; 3],
+            translates: false,
+            rotates: false,
+        }
+    }
+
     /// The jet of `t = p + offset(θ)`, `R(θ)` computed with [`Dual2<K>`] seeded on
     /// `θ`. `translates` / `rotates` say which of the two depends on `θ` at all
     /// (a structural fact of the body, not of the values: it fixes the sparsity).

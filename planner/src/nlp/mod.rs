@@ -156,24 +156,10 @@ impl PlanningNlp {
         }
         let n_parts = data.parts.len();
         let x0 = vec![0.0; layout.n];
-        let blank3 = PoseJet::<3>::from_dual(
-            &[0.0; 3],
-            &[polyfly_solver::ad::Dual2::<3>::constant(0.0); 3],
-            &polyfly_geometry::vec3::identity(),
-            false,
-            false,
-        );
-        let blank10 = PoseJet::<INTERIOR_THETA>::from_dual(
-            &[0.0; 3],
-            &[polyfly_solver::ad::Dual2::<INTERIOR_THETA>::constant(0.0); 3],
-            &polyfly_geometry::vec3::identity(),
-            false,
-            false,
-        );
         let mut nlp = PlanningNlp {
             knot_at: vec![[f64::NAN; 6]; data.knots],
-            knot_jets: vec![blank3; data.knots * n_parts],
-            interior_jets: vec![blank10; interior.len()],
+            knot_jets: vec![PoseJet::identity(); data.knots * n_parts],
+            interior_jets: vec![PoseJet::identity(); interior.len()],
             interior_at: vec![[f64::NAN; 13]; interior.len()],
             interior,
             interior_of_block,
