@@ -20,6 +20,8 @@ macro_rules! continuous {
 continuous! {
     continuous_maze_1 => "maze_1",
     continuous_maze_2 => "maze_2",
+    continuous_maze_3 => "maze_3",
+    continuous_maze_4 => "maze_4",
     continuous_maze_5 => "maze_5",
     continuous_maze_6 => "maze_6",
     continuous_maze_7 => "maze_7",
@@ -28,18 +30,6 @@ continuous! {
     continuous_gap_10 => "gap_10",
     continuous_ceiling_floor => "ceiling_floor",
     continuous_ceiling_wall => "ceiling_wall",
-}
-
-#[test]
-#[ignore = "not certified within 6 re-solves: certified 0.0427 m vs margin 0.1 (7 solves, 1905 iterations, T +10.5 %), measured on 4113898"]
-fn continuous_maze_3() {
-    assert_continuous("maze_3");
-}
-
-#[test]
-#[ignore = "not certified within 6 re-solves: certified 0.0978 m vs margin − 1 mm = 0.099 (7 solves), measured on 4113898"]
-fn continuous_maze_4() {
-    assert_continuous("maze_4");
 }
 
 /// Under the paper's formulation the quadrotor cuts the walls of maze_3 and

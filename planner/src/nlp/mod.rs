@@ -44,8 +44,10 @@ use pose::INTERIOR_THETA;
 
 /// How much more than the margin (m) the collision rows inside a step ask for:
 /// the motion between two of them then stays above the margin less the
-/// continuous-safety tolerance, so that constraint generation ends in few rounds.
-pub const INTERIOR_LIFT: f64 = 2e-3;
+/// continuous-safety tolerance, so that constraint generation ends in few rounds
+/// (measured on the 12 bundled scenes: 2 mm left sub-millimetre sags beside the
+/// samples that took up to 3 more rounds; 5 mm costs +0.2…1.8 % of T).
+pub const INTERIOR_LIFT: f64 = 5e-3;
 
 /// The planning NLP: data, layout, starting point and the pose-jet caches.
 #[derive(Clone, Debug)]
