@@ -607,11 +607,27 @@ settings_table! {
     perturb_dec_fact: f64 = 1.0 / 3.0, OptionRange::Open01, "W&B 2006 Alg. IC (κw⁻), Ipopt `perturb_dec_fact`";
     /// After this many consecutive iterations whose inertia correction ended with
     /// δw > 0, the correction starts at `κw⁻ · δw_last` instead of first factoring
-    /// with δw = 0, on two of every three further iterations of the streak (the third
-    /// still tries δw = 0 so a Hessian that became positive definite on the null space
-    /// is noticed). Saves up to one factorization per iteration when the Hessian stays
-    /// indefinite. 0 disables.
+    /// with δw = 0, except on the iterations that still probe δw = 0 (so a Hessian
+    /// that became positive definite on the null space is noticed): the first of the
+    /// streak, then after gaps that double with every failed probe (see
+    /// `unperturbed_probe_gap_max`). Saves up to one factorization per iteration
+    /// when the Hessian stays indefinite. 0 disables.
     perturbed_iters_skip_unperturbed: usize = 3, OptionRange::Any, "not in Ipopt (in the spirit of its `degen_iters_max` = 3)";
+    /// When a trial δw below the last successful one (`κw⁻ · δw_last`) fails, the
+    /// next trial is `δw_last` itself instead of Ipopt's `κw⁺` increase, and the
+    /// next iterations start at `δw_last` without the decrease: for 1 iteration,
+    /// then 2, 4, ... up to this many while decreases keep failing in a row (a
+    /// successful decrease resets the length). Saves the failed decrease trial
+    /// when the needed δw stays put. 0 gives Ipopt's sequence.
+    perturbation_hold_max: usize = 8, OptionRange::Any, "not in Ipopt (Algorithm IC with a memory of failed decreases)";
+    /// Within a streak of perturbed iterations (see
+    /// `perturbed_iters_skip_unperturbed`), the iterations skipped after a failed
+    /// δw = 0 probe: 2 after the first, then doubled after each further failed
+    /// probe, up to this many. 2 probes every third iteration (the rule before
+    /// this option; measured on the 12 planner scenes, 32 instead of 2 took
+    /// 1.46 instead of 1.68 factorizations per iteration, 2641 instead of 2581
+    /// iterations in all, the 65 `.nl` problems all solved either way).
+    unperturbed_probe_gap_max: usize = 32, OptionRange::AtLeast(1.0), "not in Ipopt";
     /// δ̄c. The factorization always keeps at least this on the constraint diagonal
     /// (faer does not pivot across the tree).
     jacobian_regularization_value: f64 = 1e-8, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄c), Ipopt `jacobian_regularization_value`";

@@ -26,6 +26,12 @@ pub struct SolveStats {
     pub n_eval_h: usize,
     /// Numeric factorizations of the KKT matrix.
     pub n_factorizations: usize,
+    /// Solves with a KKT factorization (search directions, second-order
+    /// corrections, oracle probes, multiplier estimates), restoration included.
+    pub n_kkt_solves: usize,
+    /// Iterative-refinement steps of those solves (each one back-substitution and
+    /// one residual), restoration included.
+    pub n_refinement_steps: usize,
     /// Iterations spent in the restoration phase.
     pub restoration_iterations: usize,
     /// Rows turned into variable bounds by the presolve.

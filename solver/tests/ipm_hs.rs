@@ -950,24 +950,32 @@ fn iteration_parity() {
 /// The watchdog (Ipopt's default trigger of 10 shortened steps never fires on these
 /// small problems) started after every single shortened step: its provisional steps and
 /// its returns to the stored point must still solve every problem to the graded
-/// tolerance.
+/// tolerance. With the default inertia correction no HS path has a shortened step
+/// the watchdog acts on, so the solve is repeated with Ipopt's trial sequence of
+/// the inertia correction (`perturbation_hold_max` = 0), where some paths have them: the
+/// watchdog must act there, and every problem must be solved in both runs.
 #[test]
 fn watchdog_started_after_every_shortened_step_still_solves_every_problem() {
     let mut watchdog_steps = 0;
-    for case in all_cases() {
-        let (name, f_star) = (case.name, case.f_star);
-        let mut s = Settings::default();
-        s.print_level = 0;
-        s.keep_history = true;
-        s.watchdog_shortened_iter_trigger = 1;
-        let r = Solver::new(case.nlp, s).expect("valid problem").solve();
-        check(name, &r, f_star);
-        watchdog_steps += r
-            .history
-            .iter()
-            .flatten()
-            .filter(|rec| rec.step_tag == polyfly_solver::StepTag::Watchdog)
-            .count();
+    for hold in [Settings::default().perturbation_hold_max, 0] {
+        for case in all_cases() {
+            let (name, f_star) = (case.name, case.f_star);
+            let mut s = Settings::default();
+            s.print_level = 0;
+            s.keep_history = true;
+            s.watchdog_shortened_iter_trigger = 1;
+            s.perturbation_hold_max = hold;
+            let r = Solver::new(case.nlp, s).expect("valid problem").solve();
+            check(name, &r, f_star);
+            if hold == 0 {
+                watchdog_steps += r
+                    .history
+                    .iter()
+                    .flatten()
+                    .filter(|rec| rec.step_tag == polyfly_solver::StepTag::Watchdog)
+                    .count();
+            }
+        }
     }
     assert!(watchdog_steps > 0, "the watchdog never took a step");
 }
@@ -1091,12 +1099,26 @@ fn paths_differ(a: &SolveResult, b: &SolveResult) -> bool {
 
 /// `max_filter_resets` / `filter_reset_trigger`: a reset after every iteration with a
 /// filter rejection changes the path somewhere, and every problem is still solved.
+/// As for the watchdog, the path that has filter rejections needs Ipopt's trial
+/// sequence of the inertia correction (`perturbation_hold_max` = 0); every problem
+/// must be solved with the eager reset under both sequences.
 #[test]
 fn filter_reset_heuristic_changes_the_path_and_still_solves() {
-    let off = solve_all(|s| s.max_filter_resets = 0);
+    let eager_default = solve_all(|s| {
+        s.max_filter_resets = 1000;
+        s.filter_reset_trigger = 1;
+    });
+    for ((name, b), case) in eager_default.iter().zip(all_cases()) {
+        check(name, b, case.f_star);
+    }
+    let off = solve_all(|s| {
+        s.max_filter_resets = 0;
+        s.perturbation_hold_max = 0;
+    });
     let eager = solve_all(|s| {
         s.max_filter_resets = 1000;
         s.filter_reset_trigger = 1;
+        s.perturbation_hold_max = 0;
     });
     let mut changed = 0;
     for (((name, a), (_, b)), case) in off.iter().zip(&eager).zip(all_cases()) {
@@ -1144,4 +1166,42 @@ fn residual_ratio_singular_triggers_the_singular_treatment() {
         more += usize::from(b.stats.n_factorizations > a.stats.n_factorizations);
     }
     assert!(more > 0, "the singular treatment never ran");
+}
+
+/// Inertia correction with a memory (`perturbation_hold_max`,
+/// `unperturbed_probe_gap_max`): against Ipopt's trial sequence (every δw = 0
+/// probe of a streak every third iteration, every decrease `κw⁻ · δw_last` tried
+/// again after it failed) it takes fewer factorizations per iteration over the
+/// HS set, and every problem is still solved. hs007 and hs065 keep needing a δw
+/// of about the same size for many iterations.
+#[test]
+fn inertia_correction_memory_saves_factorizations() {
+    let ipopt_rule = solve_all(|s| {
+        s.perturbation_hold_max = 0;
+        s.unperturbed_probe_gap_max = 2;
+    });
+    let memory = solve_all(|_| {});
+    let (mut it0, mut fa0, mut it1, mut fa1) = (0, 0, 0, 0);
+    for (((name, a), (_, b)), case) in ipopt_rule.iter().zip(&memory).zip(all_cases()) {
+        check(name, a, case.f_star);
+        check(name, b, case.f_star);
+        it0 += a.iterations;
+        fa0 += a.stats.n_factorizations;
+        it1 += b.iterations;
+        fa1 += b.stats.n_factorizations;
+        if *name == "hs007" || *name == "hs065" {
+            assert!(
+                b.stats.n_factorizations < a.stats.n_factorizations,
+                "{name}: {} factorizations with the memory, {} without",
+                b.stats.n_factorizations,
+                a.stats.n_factorizations
+            );
+        }
+    }
+    let (r0, r1) = (fa0 as f64 / it0 as f64, fa1 as f64 / it1 as f64);
+    println!("factorizations per iteration: {r0:.3} (Ipopt's sequence) -> {r1:.3}");
+    assert!(
+        r1 < r0,
+        "{r1} factorizations per iteration, {r0} without the memory"
+    );
 }

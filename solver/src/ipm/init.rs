@@ -75,6 +75,10 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         self.kkt.sigma.iter_mut().for_each(|v| *v = 0.0);
         self.kkt.delta_w_last = 0.0;
         self.kkt.perturbed_streak = 0;
+        self.kkt.decrease_hold = 0;
+        self.kkt.decrease_backoff = 0;
+        self.kkt.probe_wait = 0;
+        self.kkt.probe_gap = 0;
         self.cur.iterate.w[..n].copy_from_slice(&x);
         // first evaluation
         let ok = self.nlp.f(&x).and_then(|f| {

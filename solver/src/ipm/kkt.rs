@@ -69,12 +69,29 @@ pub(crate) struct Kkt {
     /// Consecutive inertia corrections that ended with δw > 0 (0 after one that
     /// succeeded with δw = 0).
     pub perturbed_streak: usize,
+    /// Iterations left in which the correction starts at `δw_last` itself instead
+    /// of `κw⁻ · δw_last` (a decrease that failed is not retried at once).
+    pub decrease_hold: usize,
+    /// Length of the next hold: doubles with every decrease trial that fails in a
+    /// row (up to `perturbation_hold_max`), 0 after one that succeeds.
+    pub decrease_backoff: usize,
+    /// Factorizations of the last call of the inertia correction (for the tests
+    /// and the statistics of the trial sequence).
+    pub last_trials: usize,
+    /// Iterations of a perturbed streak left before δw = 0 is probed again.
+    pub probe_wait: usize,
+    /// The current gap between δw = 0 probes of a streak.
+    pub probe_gap: usize,
     /// δc used in the factorization.
     pub delta_c: f64,
     /// δc of the refinement target.
     pub delta_c_target: f64,
     pub time: Duration,
     pub n_factorizations: usize,
+    /// Solves with a factorization (each with its refinement).
+    pub n_solves: usize,
+    /// Iterative-refinement steps of those solves (one back-substitution each).
+    pub n_refinement_steps: usize,
     /// Whether the last factorization is usable.
     pub factored: bool,
     /// Residual ratio of the last solve after iterative refinement.
@@ -145,10 +162,17 @@ impl Kkt {
             delta_w: 0.0,
             delta_w_last: 0.0,
             perturbed_streak: 0,
+            decrease_hold: 0,
+            decrease_backoff: 0,
+            last_trials: 0,
+            probe_wait: 0,
+            probe_gap: 0,
             delta_c: settings.jacobian_regularization_value,
             delta_c_target: 0.0,
             time: Duration::ZERO,
             n_factorizations: 0,
+            n_solves: 0,
+            n_refinement_steps: 0,
             factored: false,
             residual_ratio: 0.0,
         })
@@ -283,27 +307,50 @@ impl Kkt {
         self.delta_c = factorization_delta_c(mu, settings);
         self.delta_c_target = 0.0;
         let mut singular_seen = false;
-        // how often a streak still probes δw = 0: every 3rd iteration (a longer period,
-        // e.g. 16, saves more but moved the maze_2 .nl solve to a worse local optimum)
-        const PROBE_PERIOD: usize = 3;
         let skip_after = settings.perturbed_iters_skip_unperturbed;
-        if skip_after > 0
-            && self.delta_w_last > 0.0
-            && self.perturbed_streak >= skip_after
-            && self.perturbed_streak % PROBE_PERIOD != 0
-        {
+        let in_streak =
+            skip_after > 0 && self.delta_w_last > 0.0 && self.perturbed_streak >= skip_after;
+        if !in_streak {
+            self.probe_wait = 0;
+            self.probe_gap = 0;
+        } else if self.probe_wait > 0 {
             // the value the loop would try after a failed δw = 0
-            self.delta_w = next_delta_w(0.0, self.delta_w_last, settings);
+            self.probe_wait -= 1;
+            self.delta_w = self.first_perturbation(settings);
         }
-        loop {
+        let probed = in_streak && self.delta_w == 0.0;
+        let before = self.n_factorizations;
+        let r = (|| loop {
             let inertia = self
                 .factor_once(st, Some(hess), jac)
                 .map_err(StepFailure::Linear)?;
             if self.is_correct(&inertia) {
-                self.accept_inertia();
+                self.accept_inertia(settings);
                 return Ok(());
             }
             self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
+        })();
+        self.last_trials = self.n_factorizations - before;
+        if probed && self.factored && self.delta_w > 0.0 {
+            // the δw = 0 probe failed again: probe less often (2, 4, ... skipped
+            // iterations up to `unperturbed_probe_gap_max`)
+            self.probe_gap =
+                (2 * self.probe_gap).clamp(2, settings.unperturbed_probe_gap_max.max(1));
+            self.probe_wait = self.probe_gap;
+        }
+        r
+    }
+
+    /// The first nonzero δw of an iteration: `κw⁻ · δw_last` (Algorithm IC), or
+    /// `δw_last` itself while a hold after a failed decrease lasts (then the
+    /// decrease is known to fail more often than not, and trying it costs one
+    /// factorization).
+    fn first_perturbation(&mut self, settings: &Settings) -> f64 {
+        if self.delta_w_last > 0.0 && self.decrease_hold > 0 {
+            self.decrease_hold -= 1;
+            self.delta_w_last
+        } else {
+            next_delta_w(0.0, self.delta_w_last, settings)
         }
     }
 
@@ -332,7 +379,7 @@ impl Kkt {
                 .factor_once(st, Some(hess), jac)
                 .map_err(StepFailure::Linear)?;
             if self.is_correct(&inertia) {
-                self.accept_inertia();
+                self.accept_inertia(settings);
                 return Ok(());
             }
             self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
@@ -353,7 +400,20 @@ impl Kkt {
             self.on_singular(mu, settings);
             *singular_seen = true;
         }
-        self.delta_w = next_delta_w(self.delta_w, self.delta_w_last, settings);
+        let hold = settings.perturbation_hold_max > 0;
+        self.delta_w = if self.delta_w == 0.0 {
+            self.first_perturbation(settings)
+        } else if hold && self.delta_w < self.delta_w_last {
+            // a decrease below the last working δw failed: the next trial is that
+            // value (Ipopt's κw⁺ step would overshoot it by 8/3), and the next
+            // iterations start there (the hold, doubled each time in a row)
+            self.decrease_backoff =
+                (2 * self.decrease_backoff).clamp(1, settings.perturbation_hold_max);
+            self.decrease_hold = self.decrease_backoff;
+            self.delta_w_last
+        } else {
+            next_delta_w(self.delta_w, self.delta_w_last, settings)
+        };
         if self.delta_w > settings.max_hessian_perturbation {
             self.delta_w = 0.0;
             return Err(StepFailure::PerturbationTooLarge);
@@ -367,7 +427,14 @@ impl Kkt {
     }
 
     /// Book-keeping of a factorization with the right inertia.
-    fn accept_inertia(&mut self) {
+    fn accept_inertia(&mut self, settings: &Settings) {
+        if self.delta_w > 0.0 && self.delta_w < self.delta_w_last && self.decrease_hold == 0 {
+            // a decrease worked: the needed δw is shrinking, decrease freely again
+            self.decrease_backoff = 0;
+        }
+        if settings.perturbation_hold_max == 0 {
+            self.decrease_hold = 0;
+        }
         if self.delta_w > 0.0 {
             self.delta_w_last = self.delta_w;
             self.perturbed_streak += 1;
@@ -447,6 +514,8 @@ impl Kkt {
                 &self.refine_settings,
                 &mut self.scratch,
             )?;
+            self.n_solves += 1;
+            self.n_refinement_steps += outcome.steps;
             Ok(outcome.residual_ratio)
         })();
         self.time += t.elapsed();

@@ -453,6 +453,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
              Number of constraint Jacobian evaluations            = {}\n\
              Number of Lagrangian Hessian evaluations             = {}\n\
              Number of KKT factorizations                         = {}\n\
+             Number of KKT solves (iterative-refinement steps)    = {} ({})\n\
              Total seconds in NLP function evaluations            = {:.3}\n\
              Total seconds in linear algebra                      = {:.3}\n\
              Total seconds elsewhere                              = {:.3}\n\
@@ -480,6 +481,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             s.n_eval_jac_g,
             s.n_eval_h,
             s.n_factorizations,
+            s.n_kkt_solves,
+            s.n_refinement_steps,
             s.function_eval_time.as_secs_f64(),
             s.linear_algebra_time.as_secs_f64(),
             s.other_time().as_secs_f64(),

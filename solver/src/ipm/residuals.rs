@@ -215,6 +215,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         self.nlp.fill_stats(&mut stats);
         stats.linear_algebra_time = self.kkt.time + self.role.linear_time;
         stats.n_factorizations = self.kkt.n_factorizations + self.role.factorizations;
+        stats.n_kkt_solves = self.kkt.n_solves + self.role.solves;
+        stats.n_refinement_steps = self.kkt.n_refinement_steps + self.role.refinement_steps;
         stats.restoration_iterations = self.role.iterations;
         let iterations = self.iter;
         if self.cur.iterate.w.is_empty() {

@@ -492,6 +492,8 @@ impl Restoration {
         let inner_iters = inner.iter;
         outer.role.linear_time += inner.kkt.time + inner.role.linear_time;
         outer.role.factorizations += inner.kkt.n_factorizations + inner.role.factorizations;
+        outer.role.solves += inner.kkt.n_solves + inner.role.solves;
+        outer.role.refinement_steps += inner.kkt.n_refinement_steps + inner.role.refinement_steps;
         let logger = std::mem::take(&mut inner.out.logger);
         drop(inner);
         outer.out.logger = logger;

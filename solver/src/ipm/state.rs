@@ -307,6 +307,10 @@ pub(crate) struct RestorationRole<'a, P> {
     pub linear_time: Duration,
     /// Factorizations of the restoration solvers.
     pub factorizations: usize,
+    /// KKT solves of the restoration solvers.
+    pub solves: usize,
+    /// Refinement steps of the restoration solvers.
+    pub refinement_steps: usize,
 }
 
 impl<P> Default for RestorationRole<'_, P> {
@@ -318,6 +322,8 @@ impl<P> Default for RestorationRole<'_, P> {
             iterations: 0,
             linear_time: Duration::ZERO,
             factorizations: 0,
+            solves: 0,
+            refinement_steps: 0,
         }
     }
 }
