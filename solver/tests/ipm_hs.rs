@@ -1205,3 +1205,107 @@ fn inertia_correction_memory_saves_factorizations() {
         "{r1} factorizations per iteration, {r0} without the memory"
     );
 }
+
+/// Symbolic analyses counted by [`CountingBackend`] (one test uses it).
+static ANALYSES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// The default backend, counting its symbolic analyses.
+struct CountingBackend(Box<dyn polyfly_solver::linalg::KktSolver>);
+
+impl polyfly_solver::linalg::KktSolver for CountingBackend {
+    fn analyze(
+        &mut self,
+        dim: usize,
+        rows: &[usize],
+        cols: &[usize],
+    ) -> Result<(), polyfly_solver::linalg::LinSolveError> {
+        ANALYSES.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        self.0.analyze(dim, rows, cols)
+    }
+    fn factor(
+        &mut self,
+        values: &[f64],
+    ) -> Result<polyfly_solver::linalg::Inertia, polyfly_solver::linalg::LinSolveError> {
+        self.0.factor(values)
+    }
+    fn solve_in_place(
+        &mut self,
+        rhs: &mut [f64],
+    ) -> Result<(), polyfly_solver::linalg::LinSolveError> {
+        self.0.solve_in_place(rhs)
+    }
+}
+
+fn counting_backend() -> Box<dyn polyfly_solver::linalg::KktSolver> {
+    Box::new(CountingBackend(Settings::default().linear_solver.build()))
+}
+
+/// Solves with the counting backend; returns the result and the restoration
+/// phases the observer saw (false → true transitions of the records' flag).
+fn solve_counting<P: polyfly_solver::NlpProblem>(problem: P, s: Settings) -> (SolveResult, usize) {
+    let phases = std::rc::Rc::new(std::cell::Cell::new(0usize));
+    let last = std::rc::Rc::new(std::cell::Cell::new(false));
+    let (p2, l2) = (phases.clone(), last.clone());
+    let mut solver = Solver::with_linear_solver(problem, s, counting_backend).unwrap();
+    solver.set_observer(move |rec: &polyfly_solver::IterationRecord| {
+        if rec.restoration && !l2.get() {
+            p2.set(p2.get() + 1);
+        }
+        l2.set(rec.restoration);
+        std::ops::ControlFlow::Continue(())
+    });
+    ANALYSES.store(0, std::sync::atomic::Ordering::SeqCst);
+    let r = solver.solve();
+    (r, phases.get())
+}
+
+/// The restoration phases of one solve share one symbolic analysis of the
+/// restoration KKT pattern: after the solver's own analysis (at construction, not
+/// counted) at most one more happens, however many phases it runs, and the results
+/// equal those of the default backend. The HS problems with rows run one phase
+/// forced at the start (`start_with_resto`; hs015 then ends at another local
+/// minimum either way); the Maros–Meszaros QP QBORE3D (visible `.nl` set) runs
+/// five from its own start.
+#[test]
+fn restoration_phases_share_one_symbolic_analysis() {
+    use polyfly_solver::ampl::{read_nl_file, AmplProblem};
+    let quiet = |resto: bool| {
+        let mut s = Settings::default();
+        s.print_level = 0;
+        s.start_with_resto = resto;
+        s
+    };
+    let compare = |name: &str, reference: &SolveResult, r: &SolveResult, phases: usize| {
+        let analyses = ANALYSES.load(std::sync::atomic::Ordering::SeqCst);
+        assert_eq!(r.status, reference.status, "{name}");
+        assert_eq!(r.iterations, reference.iterations, "{name}");
+        assert_eq!(
+            r.objective.to_bits(),
+            reference.objective.to_bits(),
+            "{name}"
+        );
+        assert!(
+            analyses <= 1,
+            "{name}: {analyses} symbolic analyses in {phases} restoration phases"
+        );
+    };
+    for case in all_cases() {
+        let name = case.name;
+        let reference = {
+            let c = all_cases().into_iter().find(|c| c.name == name).unwrap();
+            Solver::new(c.nlp, quiet(true)).unwrap().solve()
+        };
+        let (r, phases) = solve_counting(case.nlp, quiet(true));
+        compare(name, &reference, &r, phases);
+    }
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/nl/mm_qbore3d.nl");
+    let model = read_nl_file(&path).expect("the visible .nl file");
+    let reference = Solver::new(AmplProblem::new(&model).unwrap(), quiet(false))
+        .unwrap()
+        .solve();
+    let (r, phases) = solve_counting(AmplProblem::new(&model).unwrap(), quiet(false));
+    assert!(r.status.is_success(), "qbore3d: {:?}", r.status);
+    assert!(phases >= 2, "qbore3d ran {phases} restoration phases");
+    compare("qbore3d", &reference, &r, phases);
+}

@@ -34,6 +34,16 @@ pub(crate) enum StepFailure {
     Linear(LinSolveError),
 }
 
+/// A KKT backend whose symbolic analysis (ordering, elimination tree) is done,
+/// with the pattern it was done for: the restoration phases of one solve share
+/// it (each phase builds a new restoration solver, mostly on the same pattern).
+pub(crate) struct AnalyzedBackend {
+    solver: Box<dyn KktSolver>,
+    dim: usize,
+    rows: Vec<usize>,
+    cols: Vec<usize>,
+}
+
 pub(crate) struct Kkt {
     n: usize,
     m: usize,
@@ -99,10 +109,14 @@ pub(crate) struct Kkt {
 }
 
 impl Kkt {
+    /// The KKT system of `st`, with `solver` as the backend; if `analyzed` was
+    /// analyzed for the same pattern, that backend is used instead and the
+    /// symbolic analysis is skipped.
     pub(crate) fn new(
         st: &Structure,
         mut solver: Box<dyn KktSolver>,
         settings: &Settings,
+        analyzed: Option<AnalyzedBackend>,
     ) -> Result<Kkt, LinSolveError> {
         let (n, m) = (st.n, st.m);
         let nnz_h = st.hess_rows.len();
@@ -119,7 +133,10 @@ impl Kkt {
         rows.extend(n..n + m);
         cols.extend(n..n + m);
         let pattern = SymmetricLower::new(n + m, &rows, &cols)?;
-        solver.analyze(n + m, &rows, &cols)?;
+        match analyzed {
+            Some(a) if a.dim == n + m && a.rows == rows && a.cols == cols => solver = a.solver,
+            _ => solver.analyze(n + m, &rows, &cols)?,
+        }
         Ok(Kkt {
             n,
             m,
@@ -176,6 +193,18 @@ impl Kkt {
             factored: false,
             residual_ratio: 0.0,
         })
+    }
+
+    /// Takes the analyzed backend out (for the next restoration phase); this
+    /// system is left with `placeholder`, unanalyzed, and must not be factored again.
+    pub(crate) fn take_backend(&mut self, placeholder: Box<dyn KktSolver>) -> AnalyzedBackend {
+        self.factored = false;
+        AnalyzedBackend {
+            solver: std::mem::replace(&mut self.solver, placeholder),
+            dim: self.pattern.dim(),
+            rows: self.pattern.rows().to_vec(),
+            cols: self.pattern.cols().to_vec(),
+        }
     }
 
     /// Number of nonzeros of the KKT lower triangle (pattern entries).

@@ -149,7 +149,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// Errors: inconsistent dimensions or patterns, NaN or crossed bounds, a
     /// non-finite start point, an invalid setting.
     pub fn new(problem: P, settings: Settings) -> Result<Self, SetupError> {
-        Self::with_backend(problem, settings, KktBackend::FromSettings)
+        Self::with_backend(problem, settings, KktBackend::FromSettings, None)
     }
 
     /// As [`Solver::new`] with a linear solver backend built by `factory` (for a
@@ -159,13 +159,14 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         settings: Settings,
         factory: LinearSolverFactory,
     ) -> Result<Self, SetupError> {
-        Self::with_backend(problem, settings, KktBackend::Factory(factory))
+        Self::with_backend(problem, settings, KktBackend::Factory(factory), None)
     }
 
     fn with_backend(
         problem: P,
         settings: Settings,
         backend: KktBackend,
+        analyzed: Option<kkt::AnalyzedBackend>,
     ) -> Result<Self, SetupError> {
         settings.validate()?;
         let (mut st, x0) = Structure::from_problem(&problem)?;
@@ -175,7 +176,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             presolve::Presolve::default()
         };
-        let kkt = Kkt::new(&st, backend.build(&settings), &settings)
+        let kkt = Kkt::new(&st, backend.build(&settings), &settings, analyzed)
             .map_err(|e| SetupError::LinearSolver(e.to_string()))?;
         let nlp = Evaluator::new(problem, st.n, st.m);
         let (nw, m, n) = (st.nw, st.m, st.n);

@@ -439,7 +439,12 @@ impl Restoration {
         };
         let mut observer = outer.out.observer.take();
         let logger = std::mem::take(&mut outer.out.logger);
-        let mut inner = match Solver::with_backend(problem, settings, outer.backend) {
+        let mut inner = match Solver::with_backend(
+            problem,
+            settings,
+            outer.backend,
+            outer.role.analyzed_backend.take(),
+        ) {
             Ok(s) => s,
             Err(_) => {
                 outer.out.logger = logger;
@@ -495,7 +500,12 @@ impl Restoration {
         outer.role.solves += inner.kkt.n_solves + inner.role.solves;
         outer.role.refinement_steps += inner.kkt.n_refinement_steps + inner.role.refinement_steps;
         let logger = std::mem::take(&mut inner.out.logger);
+        // the next phase reuses the symbolic analysis if its pattern is the same
+        let analyzed = inner
+            .kkt
+            .take_backend(crate::settings::LinearSolver::Dense.build());
         drop(inner);
+        outer.role.analyzed_backend = Some(analyzed);
         outer.out.logger = logger;
         outer.out.observer = observer;
         outer.nlp.invalidate();

@@ -307,6 +307,9 @@ pub(crate) struct RestorationRole<'a, P> {
     pub linear_time: Duration,
     /// Factorizations of the restoration solvers.
     pub factorizations: usize,
+    /// The backend of the last restoration solver, analyzed (the next phase
+    /// reuses it when its KKT pattern is the same).
+    pub analyzed_backend: Option<super::kkt::AnalyzedBackend>,
     /// KKT solves of the restoration solvers.
     pub solves: usize,
     /// Refinement steps of the restoration solvers.
@@ -324,6 +327,7 @@ impl<P> Default for RestorationRole<'_, P> {
             factorizations: 0,
             solves: 0,
             refinement_steps: 0,
+            analyzed_backend: None,
         }
     }
 }
