@@ -13,6 +13,16 @@ pub enum DynamicsError {
         /// The value given.
         value: f64,
     },
+    /// A parameter or setting outside its range (NaN included).
+    #[error("{what} = {value}: {expected}")]
+    InvalidSetting {
+        /// Which parameter or setting.
+        what: String,
+        /// The value given.
+        value: f64,
+        /// What it must be.
+        expected: String,
+    },
     /// A NaN or infinite input.
     #[error("non-finite value in {what}")]
     NonFinite {

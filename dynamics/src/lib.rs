@@ -16,6 +16,10 @@
 //!   derivatives, quadrotor state, thrust, tilt, attitude, body rates, moments
 //!   and tension from the payload derivatives;
 //! - the full taut-cable model and a fixed-step RK4 integrator ([`model`]);
+//! - Sreenath, Lee and Kumar's geometric controller and the rotor allocation
+//!   ([`control`]), and the closed-loop simulation of a plan on the full model
+//!   with rotor limits, slack detection and seeded disturbances
+//!   ([`simulate_plan`], module [`mod@simulate`]);
 //!
 //! Units: SI (m, s, kg, N). World frame: right-handed, z up, gravity `−g e₃`.
 //! The cable direction `q` is the unit vector from the quadrotor to the payload.
@@ -35,23 +39,35 @@
 // Index loops over 3-vectors and small matrices read like the maths.
 #![allow(clippy::needless_range_loop)]
 
+pub mod control;
 pub mod error;
 pub mod flatness;
 pub mod integrator;
 pub mod model;
 pub mod params;
 pub mod quasi_static;
+pub mod simulate;
 mod taylor;
 
+pub use control::{
+    geometric_control, ControlCommand, ControlGains, FeedForward, RotorAllocation, SaturatedInput,
+};
 pub use error::DynamicsError;
 pub use flatness::{flatness_map, plan_report, FlatOutput, FlatState};
 pub use integrator::{
     zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory, PayloadState, ZohJacobian,
     ZohWeightedHessian,
 };
-pub use model::{cable_tension, full_dynamics, rk4_step, simulate, FullInput, FullState};
+pub use model::{
+    cable_tension, cable_tension_forced, full_dynamics, full_dynamics_forced, rk4_step,
+    rk4_step_forced, simulate, ExternalForce, FullInput, FullState,
+};
 pub use params::{RobotParams, GRAVITY};
 pub use quasi_static::{
     cable_direction, orthonormalized, pose_map, quasi_static, quasi_static_checked, single_box,
     true_parts, BodyPart, BodyRotation, PoseMap, QuasiStatic,
+};
+pub use simulate::{
+    simulate_plan, Disturbances, SimulationResult, SimulationSample, SimulationSettings,
+    SimulationStatus, TrackingMetrics,
 };

@@ -69,7 +69,8 @@ impl<S: Scalar> FullState<S> {
         }
     }
 
-    fn is_finite(&self) -> bool {
+    /// Whether every component is finite.
+    pub fn is_finite(&self) -> bool {
         let v = |a: &[S; 3]| a.iter().all(|x| x.re().is_finite());
         v(&self.payload_position)
             && v(&self.payload_velocity)
@@ -80,14 +81,51 @@ impl<S: Scalar> FullState<S> {
     }
 }
 
+/// External forces (world frame, N) on the two bodies besides gravity, thrust and
+/// the cable: wind and other disturbances of the closed-loop simulator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExternalForce<S> {
+    /// Force on the quadrotor `F_Q`, N.
+    pub quad: [S; 3],
+    /// Force on the payload `F_L`, N.
+    pub payload: [S; 3],
+}
+
+impl<S: Scalar> ExternalForce<S> {
+    /// No external force.
+    pub fn zero() -> Self {
+        ExternalForce {
+            quad: [S::cst(0.0); 3],
+            payload: [S::cst(0.0); 3],
+        }
+    }
+}
+
 /// The cable tension of the taut model, `T = −m_L (q · f R e₃ − m_Q L q̇·q̇)/(m_Q + m_L)`, N
 /// (`m_L g` at hover); `T ≤ 0` means the cable would go slack.
 pub fn cable_tension<S: Scalar>(params: &RobotParams, x: &FullState<S>, thrust: S) -> S {
-    let b3 = vec3::column(&x.attitude, 2);
-    let qf = vec3::dot(&x.cable_direction, &b3) * thrust;
+    cable_tension_forced(params, x, thrust, &ExternalForce::zero())
+}
+
+/// The cable tension of the taut model with external forces, N:
+/// `T = m_L (m_Q L q̇·q̇ − q·(f R e₃ + F_Q))/(m_Q + m_L) + m_Q (q·F_L)/(m_Q + m_L)`
+/// (from `m_L ẍ_L = −T q − m_L g e₃ + F_L`, `m_Q ẍ_Q = f R e₃ + F_Q − m_Q g e₃ + T q`,
+/// `x_Q = x_L − L q`, `q·q̈ = −q̇·q̇`).
+pub fn cable_tension_forced<S: Scalar>(
+    params: &RobotParams,
+    x: &FullState<S>,
+    thrust: S,
+    ext: &ExternalForce<S>,
+) -> S {
+    let (mq, ml, l) = (params.quad_mass, params.payload_mass, params.cable_length);
+    let m = params.total_mass();
+    let q = &x.cable_direction;
+    let quad_force = vec3::add(
+        &vec3::scale(&vec3::column(&x.attitude, 2), thrust),
+        &ext.quad,
+    );
     let qd2 = vec3::dot(&x.cable_direction_rate, &x.cable_direction_rate);
-    -(qf - qd2 * (params.quad_mass * params.cable_length))
-        * (params.payload_mass / params.total_mass())
+    (qd2 * (mq * l) - vec3::dot(q, &quad_force)) * (ml / m) + vec3::dot(q, &ext.payload) * (mq / m)
 }
 
 /// The time derivative of the full state (the model equations above).
@@ -96,15 +134,44 @@ pub fn full_dynamics<S: Scalar>(
     x: &FullState<S>,
     u: &FullInput<S>,
 ) -> FullState<S> {
-    let (mq, l, g) = (params.quad_mass, params.cable_length, params.gravity);
+    full_dynamics_forced(params, x, u, &ExternalForce::zero())
+}
+
+/// The time derivative of the full state with external forces `F_Q`, `F_L`
+/// (world frame): with `F = f R e₃ + F_Q` and the tension `T` of
+/// [`cable_tension_forced`],
+///
+/// - `v̇_L = −(T/m_L) q + F_L/m_L − g e₃`
+/// - `m_Q L q̈ = q × (q × (F − (m_Q/m_L) F_L)) − m_Q L (q̇·q̇) q`
+///
+/// which is the module's model for `F_Q = F_L = 0`.
+pub fn full_dynamics_forced<S: Scalar>(
+    params: &RobotParams,
+    x: &FullState<S>,
+    u: &FullInput<S>,
+    ext: &ExternalForce<S>,
+) -> FullState<S> {
+    let (mq, ml, l, g) = (
+        params.quad_mass,
+        params.payload_mass,
+        params.cable_length,
+        params.gravity,
+    );
     let q = &x.cable_direction;
     let qd = &x.cable_direction_rate;
-    let force = vec3::scale(&vec3::column(&x.attitude, 2), u.thrust);
+    let force = vec3::add(
+        &vec3::scale(&vec3::column(&x.attitude, 2), u.thrust),
+        &ext.quad,
+    );
     let qd2 = vec3::dot(qd, qd);
-    let along = (vec3::dot(q, &force) - qd2 * (mq * l)) * (1.0 / params.total_mass());
-    let mut vdot = vec3::scale(q, along);
+    let tension = cable_tension_forced(params, x, u.thrust, ext);
+    let mut vdot = vec3::add(
+        &vec3::scale(q, -tension * (1.0 / ml)),
+        &vec3::scale_f(&ext.payload, 1.0 / ml),
+    );
     vdot[2] -= g;
-    let qxf = vec3::cross(q, &vec3::cross(q, &force));
+    let swing = vec3::sub(&force, &vec3::scale_f(&ext.payload, mq / ml));
+    let qxf = vec3::cross(q, &vec3::cross(q, &swing));
     let qdd = vec3::scale_f(
         &vec3::sub(&qxf, &vec3::scale(q, qd2 * (mq * l))),
         1.0 / (mq * l),
@@ -150,11 +217,29 @@ pub fn rk4_step<S: Scalar, F>(
 where
     F: Fn(f64) -> FullInput<S>,
 {
+    rk4_step_forced(params, x, t, h, input, &|_| ExternalForce::zero())
+}
+
+/// [`rk4_step`] of the model with external forces ([`full_dynamics_forced`]),
+/// both inputs and forces given as functions of time.
+pub fn rk4_step_forced<S: Scalar, F, G>(
+    params: &RobotParams,
+    x: &FullState<S>,
+    t: f64,
+    h: f64,
+    input: &F,
+    ext: &G,
+) -> FullState<S>
+where
+    F: Fn(f64) -> FullInput<S>,
+    G: Fn(f64) -> ExternalForce<S>,
+{
     let hs = S::cst(h);
-    let k1 = full_dynamics(params, x, &input(t));
-    let k2 = full_dynamics(params, &x.axpy(hs * 0.5, &k1), &input(t + 0.5 * h));
-    let k3 = full_dynamics(params, &x.axpy(hs * 0.5, &k2), &input(t + 0.5 * h));
-    let k4 = full_dynamics(params, &x.axpy(hs, &k3), &input(t + h));
+    let f = |x: &FullState<S>, t: f64| full_dynamics_forced(params, x, &input(t), &ext(t));
+    let k1 = f(x, t);
+    let k2 = f(&x.axpy(hs * 0.5, &k1), t + 0.5 * h);
+    let k3 = f(&x.axpy(hs * 0.5, &k2), t + 0.5 * h);
+    let k4 = f(&x.axpy(hs, &k3), t + h);
     x.axpy(hs * (1.0 / 6.0), &k1)
         .axpy(hs * (2.0 / 6.0), &k2)
         .axpy(hs * (2.0 / 6.0), &k3)

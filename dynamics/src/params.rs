@@ -15,6 +15,12 @@ pub const CABLE_FRAME_EPS: f64 = 1e-5;
 /// 0.2 × 0.2 × 0.1 m, cable box 0.02 × 0.02 × L, g = 9.81 m/s². The inertia is
 /// not in the authors' code (their optimiser never uses it); the default is a
 /// typical value for a 0.7 kg quadrotor, used only by the full model.
+///
+/// The rotor data (used only by the closed-loop simulator, [`crate::simulate`]):
+/// per-rotor thrust limits 0.2–5.5 N (the authors' NMPC, safety-replanning-tracking
+/// §3); arm length 0.125 m and torque coefficient 0.013 m are typical values for
+/// a quadrotor of this size (not from the authors), for the X layout of
+/// [`crate::control::RotorAllocation`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RobotParams {
     /// Quadrotor mass `m_Q`, kg.
@@ -33,6 +39,15 @@ pub struct RobotParams {
     pub gravity: f64,
     /// Quadrotor inertia `J` (body frame, diagonal), kg·m².
     pub inertia: [f64; 3],
+    /// Smallest thrust of one rotor, N (≥ 0).
+    pub rotor_thrust_min: f64,
+    /// Largest thrust of one rotor, N (> `rotor_thrust_min`).
+    pub rotor_thrust_max: f64,
+    /// Distance from the body centre to each rotor axis, m (X layout: the rotors
+    /// sit on the body diagonals at ±45°, ±135° from body x).
+    pub arm_length: f64,
+    /// Yaw moment per newton of rotor thrust, `c_τ`, m (N·m per N).
+    pub rotor_torque_coefficient: f64,
 }
 
 impl Default for RobotParams {
@@ -46,14 +61,41 @@ impl Default for RobotParams {
             cable_half_width: 0.01,
             gravity: GRAVITY,
             inertia: [2.5e-3, 2.5e-3, 4.5e-3],
+            rotor_thrust_min: 0.2,
+            rotor_thrust_max: 5.5,
+            arm_length: 0.125,
+            rotor_torque_coefficient: 0.013,
         }
     }
 }
 
 impl RobotParams {
-    /// Checks that every size, mass and the inertia is positive and finite.
+    /// Checks that every size, mass, the inertia and the rotor data are positive
+    /// and finite (the smallest rotor thrust may be 0; the largest must exceed it).
     pub fn validate(&self) -> Result<(), DynamicsError> {
+        if !(self.rotor_thrust_min.is_finite() && self.rotor_thrust_min >= 0.0) {
+            return Err(DynamicsError::InvalidSetting {
+                what: "robot parameter rotor_thrust_min".into(),
+                value: self.rotor_thrust_min,
+                expected: "must be finite and >= 0 N".into(),
+            });
+        }
+        if !(self.rotor_thrust_max.is_finite() && self.rotor_thrust_max > self.rotor_thrust_min) {
+            return Err(DynamicsError::InvalidSetting {
+                what: "robot parameter rotor_thrust_max".into(),
+                value: self.rotor_thrust_max,
+                expected: format!(
+                    "must be finite and above rotor_thrust_min = {} N",
+                    self.rotor_thrust_min
+                ),
+            });
+        }
         let mut checks: Vec<(String, f64)> = vec![
+            ("arm_length".into(), self.arm_length),
+            (
+                "rotor_torque_coefficient".into(),
+                self.rotor_torque_coefficient,
+            ),
             ("quad_mass".into(), self.quad_mass),
             ("payload_mass".into(), self.payload_mass),
             ("cable_length".into(), self.cable_length),
