@@ -46,35 +46,36 @@ use crate::quasi_static::attitude_from_thrust_axis;
 /// The gains of the geometric controller, per unit mass or inertia (so they
 /// set the loops' natural frequencies whatever the robot): the position loop's
 /// force is `(m_Q + m_L)(−k_x e_x − k_v e_v)`, the attitude loop's moment
-/// `J(−k_R e_R − k_Ω e_Ω)`. The defaults put the loops at 4, 10 and 20 rad/s
-/// (position, cable, attitude), each critically damped: fast enough to track
-/// the plans, slow enough that a 10 cm error does not drive the rotors to
-/// their limits.
+/// `J(−k_R e_R − k_Ω e_Ω)`. The defaults put the loops at 3, 8 and 30 rad/s
+/// (position, cable, attitude), each critically damped (`k_v = 2√k_x`, ...);
+/// chosen on the maze plans (docs/simulation.md): faster position or cable
+/// loops drive the rotors to their limits at every jerk change of a plan and
+/// can diverge, slower ones lag by decimetres.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControlGains {
-    /// `k_x`, payload position stiffness, 1/s² (default 16).
+    /// `k_x`, payload position stiffness, 1/s² (default 9).
     pub position_stiffness: f64,
-    /// `k_v`, payload velocity damping, 1/s (default 8).
+    /// `k_v`, payload velocity damping, 1/s (default 6).
     pub position_damping: f64,
-    /// `k_q`, cable direction stiffness, 1/s² (default 100).
+    /// `k_q`, cable direction stiffness, 1/s² (default 64).
     pub cable_stiffness: f64,
-    /// `k_ω`, cable angular-velocity damping, 1/s (default 20).
+    /// `k_ω`, cable angular-velocity damping, 1/s (default 16).
     pub cable_damping: f64,
-    /// `k_R`, attitude stiffness, 1/s² (default 400).
+    /// `k_R`, attitude stiffness, 1/s² (default 900).
     pub attitude_stiffness: f64,
-    /// `k_Ω`, body-rate damping, 1/s (default 40).
+    /// `k_Ω`, body-rate damping, 1/s (default 60).
     pub attitude_damping: f64,
 }
 
 impl Default for ControlGains {
     fn default() -> Self {
         ControlGains {
-            position_stiffness: 16.0,
-            position_damping: 8.0,
-            cable_stiffness: 100.0,
-            cable_damping: 20.0,
-            attitude_stiffness: 400.0,
-            attitude_damping: 40.0,
+            position_stiffness: 9.0,
+            position_damping: 6.0,
+            cable_stiffness: 64.0,
+            cable_damping: 16.0,
+            attitude_stiffness: 900.0,
+            attitude_damping: 60.0,
         }
     }
 }
@@ -322,26 +323,40 @@ impl RotorAllocation {
         std::array::from_fn(|i| (0..4).map(|k| self.matrix[k][i] * w[k] / norms[k]).sum())
     }
 
-    /// The command after the rotor limits: each rotor thrust clamped to
-    /// `[thrust_min, thrust_max]` (a NaN command gives `thrust_min`), and the
-    /// wrench those thrusts produce.
+    /// The command after the rotor limits, keeping what matters most for
+    /// flight: the collective thrust is clamped to `[4 f_min, 4 f_max]` (a NaN
+    /// command gives `4 f_min`), then the roll–pitch moments are scaled down
+    /// (direction kept) until every rotor is within its limits, then the yaw
+    /// moment with the headroom left. `saturated` reports any reduction.
     pub fn saturate(&self, thrust: f64, moments: &[f64; 3]) -> SaturatedInput {
-        let wanted = self.rotors(thrust, moments);
-        let mut saturated = false;
-        let rotor_thrusts = wanted.map(|f| {
-            // A tiny guard so that a command exactly at a limit is not "saturated".
-            let lo = self.thrust_min;
-            let hi = self.thrust_max;
-            if f.is_nan() || f < lo - 1e-12 {
-                saturated = true;
-                lo
-            } else if f > hi + 1e-12 {
-                saturated = true;
-                hi
-            } else {
-                f.clamp(lo, hi)
+        let (lo, hi) = (self.thrust_min, self.thrust_max);
+        let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
+        let mut saturated = !(thrust.is_finite() && moments.iter().all(|m| m.is_finite()));
+        let wanted = if thrust.is_finite() { thrust } else { 4.0 * lo };
+        let collective = wanted.clamp(4.0 * lo, 4.0 * hi);
+        // A tiny guard so that a command exactly at a limit is not "saturated".
+        saturated |= (collective - wanted).abs() > 1e-12;
+        let base = [collective / 4.0; 4];
+        let roll_pitch = self.rotors(0.0, &[clean(moments[0]), clean(moments[1]), 0.0]);
+        let yaw = self.rotors(0.0, &[0.0, 0.0, clean(moments[2])]);
+        // Largest λ ∈ [0, 1] with lo ≤ start_i + λ d_i ≤ hi for every rotor.
+        let fit = |start: &[f64; 4], d: &[f64; 4]| -> f64 {
+            let mut lambda: f64 = 1.0;
+            for i in 0..4 {
+                if d[i] > 1e-15 {
+                    lambda = lambda.min((hi - start[i]) / d[i]);
+                } else if d[i] < -1e-15 {
+                    lambda = lambda.min((lo - start[i]) / d[i]);
+                }
             }
-        });
+            lambda.clamp(0.0, 1.0)
+        };
+        let l_rp = fit(&base, &roll_pitch);
+        let mid: [f64; 4] = std::array::from_fn(|i| base[i] + l_rp * roll_pitch[i]);
+        let l_y = fit(&mid, &yaw);
+        saturated |= l_rp < 1.0 - 1e-12 || l_y < 1.0 - 1e-12;
+        let rotor_thrusts: [f64; 4] =
+            std::array::from_fn(|i| (mid[i] + l_y * yaw[i]).clamp(lo, hi));
         let (thrust, moments) = self.wrench(&rotor_thrusts);
         SaturatedInput {
             rotor_thrusts,

@@ -95,6 +95,10 @@ pub struct SimulationSettings {
     /// A cable tension at or below this ends the run as `slack_cable`, N
     /// (default 0.001).
     pub slack_tension_n: f64,
+    /// Feed the controller the plan's jerk interpolated linearly between step
+    /// centres, with its slope as the snap (default false: the plan's own
+    /// piecewise-constant jerk, snap 0 inside a step).
+    pub smooth_jerk: bool,
 }
 
 impl Default for SimulationSettings {
@@ -106,6 +110,7 @@ impl Default for SimulationSettings {
             divergence_threshold_m: 1.0,
             saturation_tolerance: 0.01,
             slack_tension_n: 1e-3,
+            smooth_jerk: false,
         }
     }
 }
@@ -347,9 +352,16 @@ fn reference_at(
     params: &RobotParams,
     plan: &JerkTrajectory,
     t: f64,
+    smooth_jerk: bool,
 ) -> Result<(FlatOutput, FeedForward, [f64; 3]), DynamicsError> {
-    let (state, jerk) = plan.sample(t.clamp(0.0, plan.duration()))?;
-    let flat = FlatOutput::from_plan_sample(&state, &jerk, 0.0);
+    let t = t.clamp(0.0, plan.duration());
+    let (state, jerk) = plan.sample(t)?;
+    let mut flat = FlatOutput::from_plan_sample(&state, &jerk, 0.0);
+    if smooth_jerk {
+        let (j, snap) = interpolated_jerk(plan, t);
+        flat.jerk = j;
+        flat.snap = snap;
+    }
     let map = flatness_map(params, &flat).ok();
     let q_qs = cable_direction(&flat.acceleration, params.gravity);
     let q_fallback = if q_qs.iter().all(|v| v.is_finite()) {
@@ -366,6 +378,29 @@ fn reference_at(
         ),
     };
     Ok((flat, ff, quad))
+}
+
+/// The plan's jerk interpolated linearly between the centres of its steps (held
+/// before the first centre and after the last), and its slope, the snap:
+/// `(j(t), s(t))`, m/s³ and m/s⁴.
+fn interpolated_jerk(plan: &JerkTrajectory, t: f64) -> ([f64; 3], [f64; 3]) {
+    let steps = plan.steps();
+    let jerks = plan.jerks();
+    let n = steps.len();
+    let centre = |i: usize| plan.knot_time(i).unwrap_or(0.0) + 0.5 * steps[i];
+    // The last step whose centre is ≤ t.
+    let i = match (0..n).rev().find(|&i| centre(i) <= t) {
+        Some(i) => i,
+        None => return (jerks[0], [0.0; 3]),
+    };
+    if i + 1 >= n {
+        return (jerks[n - 1], [0.0; 3]);
+    }
+    let (c0, c1) = (centre(i), centre(i + 1));
+    let w = ((t - c0) / (c1 - c0)).clamp(0.0, 1.0);
+    let snap: [f64; 3] = std::array::from_fn(|k| (jerks[i + 1][k] - jerks[i][k]) / (c1 - c0));
+    let jerk: [f64; 3] = std::array::from_fn(|k| jerks[i][k] + w * (jerks[i + 1][k] - jerks[i][k]));
+    (jerk, snap)
 }
 
 /// A standard normal sample (Box–Muller on two uniforms in (0, 1]).
@@ -432,7 +467,7 @@ pub fn simulate_plan(
     };
 
     // The initial state: the reference's, with the payload offset.
-    let (flat0, ff0, _) = reference_at(params, plan, 0.0)?;
+    let (flat0, ff0, _) = reference_at(params, plan, 0.0, settings.smooth_jerk)?;
     let q0 = ff0.cable_direction;
     let map0 = flatness_map(params, &flat0).ok();
     let mut x = FullState {
@@ -458,7 +493,7 @@ pub fn simulate_plan(
     let mut i = 0usize;
     loop {
         let t = (i as f64 * h).min(duration);
-        let (flat, ff, ref_quad) = reference_at(params, plan, t)?;
+        let (flat, ff, ref_quad) = reference_at(params, plan, t, settings.smooth_jerk)?;
         let mut measured = x;
         if d.noise_std > 0.0 {
             let s = d.noise_std;

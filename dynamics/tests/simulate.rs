@@ -79,36 +79,55 @@ fn constant_acceleration_flight_matches_the_closed_form() {
     assert!(r.metrics.payload_error_max_m < 1e-6);
 }
 
+/// The largest payload error over `[t0, t1)`, m.
+fn window_max(r: &polyfly_dynamics::SimulationResult, t0: f64, t1: f64) -> f64 {
+    r.samples
+        .iter()
+        .filter(|s| s.t >= t0 && s.t < t1)
+        .map(|s| {
+            let e = s.payload_error();
+            (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
 #[test]
 fn error_from_an_offset_decays_on_a_straight_line() {
     let params = RobotParams::default();
-    let plan = constant_acceleration(state([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0; 3]), 4.0);
+    let plan = constant_acceleration(state([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0; 3]), 8.0);
+    // Vertical offset: the cable stays vertical, the position loop alone acts
+    // (critically damped at √k_x = 3 rad/s, e ∝ (1 + 3t) e^{−3t}).
     let mut settings = SimulationSettings::default();
+    settings.disturbances.initial_offset = [0.0, 0.0, 0.1];
+    let r = simulate_plan(&params, &plan, &settings).unwrap();
+    assert_eq!(r.status, SimulationStatus::Tracked);
+    let (a, b) = (window_max(&r, 2.0, 3.0), window_max(&r, 4.0, 5.0));
+    let vertical_rate = (a / b).ln() / 2.0;
+    eprintln!("vertical offset: max error on [2, 3) s {a:.2e} m, on [4, 5) s {b:.2e} m, rate {vertical_rate:.2} 1/s");
+    assert!(
+        vertical_rate > 2.0 && vertical_rate < 3.5,
+        "{vertical_rate}"
+    );
+    assert!(b < 1e-3 * 0.1);
+
+    // Lateral offset: the cable must swing to move the payload sideways; the
+    // cascade leaves a lightly damped swing, so the envelope decays more slowly.
     settings.disturbances.initial_offset = [0.0, 0.1, -0.05];
     let r = simulate_plan(&params, &plan, &settings).unwrap();
     assert_eq!(r.status, SimulationStatus::Tracked);
-    let err_at = |t: f64| {
-        let s = r
-            .samples
-            .iter()
-            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
-            .unwrap();
-        let e = s.payload_error();
-        (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt()
-    };
-    let e0 = err_at(0.0);
+    let e0 = window_max(&r, 0.0, 1e-9);
     assert!((e0 - (0.1f64.powi(2) + 0.05f64.powi(2)).sqrt()).abs() < 1e-12);
-    // The position loop alone would be critically damped at √k_x = 4 rad/s; the
-    // cable and attitude loops lag behind it (their rates are not fed forward), so
-    // the measured decay is slower: about 1.2 1/s between 1 and 3 s.
-    let (e1, e2, e3) = (err_at(1.0), err_at(2.0), err_at(3.0));
-    let rate = (e1 / e3).ln() / 2.0;
-    eprintln!("offset decay: e(0) {e0:.4} m, e(1) {e1:.2e}, e(2) {e2:.2e}, e(3) {e3:.2e}, rate {rate:.2} 1/s");
-    assert!(e1 < 0.5 * e0, "e(1 s) = {e1}");
-    assert!(e2 < 0.15 * e0, "e(2 s) = {e2}");
-    assert!(e3 < 0.05 * e0, "e(3 s) = {e3}");
-    assert!(e3 < e2 && e2 < e1);
-    assert!(rate > 0.8, "exponential rate {rate} 1/s");
+    let env: Vec<f64> = (0..4)
+        .map(|k| window_max(&r, 1.0 + 2.0 * k as f64, 3.0 + 2.0 * k as f64))
+        .collect();
+    let lateral_rate = (env[0] / env[3]).ln() / 6.0;
+    eprintln!("lateral offset: envelope on [1,3), [3,5), [5,7), [7,9) s {env:?} m, rate {lateral_rate:.2} 1/s");
+    for k in 1..4 {
+        assert!(env[k] < env[k - 1], "{env:?}");
+    }
+    assert!(env[0] < 0.3 * e0, "{env:?}");
+    assert!(env[3] < 0.01 * e0, "{env:?}");
+    assert!(lateral_rate > 0.4, "{lateral_rate}");
 }
 
 /// The total energy of the full model (kinetic of both bodies and the
@@ -325,4 +344,67 @@ fn the_rotor_allocation_inverts_and_clamps() {
     );
     let s = alloc.saturate(f64::NAN, &m);
     assert!(s.saturated && s.thrust.is_finite());
+}
+
+#[test]
+fn saturation_keeps_the_collective_thrust_and_scales_the_moments() {
+    let params = RobotParams::default();
+    let alloc = RotorAllocation::new(&params);
+    // A roll moment far beyond the rotors at hover thrust.
+    let f = params.total_mass() * params.gravity;
+    let s = alloc.saturate(f, &[5.0, 0.0, 0.0]);
+    assert!(s.saturated);
+    assert!((s.thrust - f).abs() < 1e-9, "{}", s.thrust);
+    assert!(s.moments[0] > 0.1 && s.moments[0] < 5.0);
+    assert!(s.moments[1].abs() < 1e-12 && s.moments[2].abs() < 1e-12);
+    assert!(s
+        .rotor_thrusts
+        .iter()
+        .any(|&r| (r - params.rotor_thrust_max).abs() < 1e-9
+            || (r - params.rotor_thrust_min).abs() < 1e-9));
+}
+
+#[test]
+fn the_smoothed_jerk_feed_forward_equals_the_plan_when_the_jerk_is_constant() {
+    let params = RobotParams::default();
+    let x0 = state([0.0, 0.0, 1.0], [0.0; 3], [0.0; 3]);
+    let plan = JerkTrajectory::integrate(x0, vec![[0.5, 0.7, 0.2]; 10], vec![0.1; 10]).unwrap();
+    let plain = simulate_plan(&params, &plan, &SimulationSettings::default()).unwrap();
+    let smooth = simulate_plan(
+        &params,
+        &plan,
+        &SimulationSettings {
+            smooth_jerk: true,
+            ..SimulationSettings::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(plain.status, SimulationStatus::Tracked);
+    // Constant jerk: the flatness feed-forward is exact (snap 0), tracking to 0.1 mm.
+    assert!(
+        plain.metrics.payload_error_max_m < 1e-4,
+        "{:?}",
+        plain.metrics
+    );
+    assert_eq!(plain.samples, smooth.samples);
+    // With jerk steps the smoothed feed-forward differs.
+    let steps = JerkTrajectory::integrate(
+        x0,
+        (0..10)
+            .map(|k| [if k % 2 == 0 { 1.0 } else { -1.0 }, 0.0, 0.0])
+            .collect(),
+        vec![0.1; 10],
+    )
+    .unwrap();
+    let a = simulate_plan(&params, &steps, &SimulationSettings::default()).unwrap();
+    let b = simulate_plan(
+        &params,
+        &steps,
+        &SimulationSettings {
+            smooth_jerk: true,
+            ..SimulationSettings::default()
+        },
+    )
+    .unwrap();
+    assert_ne!(a.samples.last(), b.samples.last());
 }
