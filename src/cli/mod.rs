@@ -20,6 +20,8 @@ mod bench;
 mod check;
 mod plan;
 mod render;
+mod simulate;
+mod simulate_plots;
 
 /// Exit code: solved (or acceptable); `check` found every scene valid.
 pub const EXIT_OK: i32 = 0;
@@ -51,6 +53,9 @@ enum Command {
     Render(RenderArgs),
     /// Plan every scene × model × variant × trial and print the paper's Tables I-III.
     Bench(BenchArgs),
+    /// Fly a saved trajectory.json in closed loop on the full quadrotor–cable–payload
+    /// model and report the tracking (or one JSON object with --json).
+    Simulate(SimulateArgs),
 }
 
 /// The planner's robot model of a `--model` value.
@@ -252,6 +257,48 @@ struct RenderArgs {
 }
 
 #[derive(Debug, clap::Args)]
+struct SimulateArgs {
+    /// A trajectory.json written by `polyfly plan --out`.
+    trajectory: PathBuf,
+    /// Print exactly one JSON object on stdout instead of the summary.
+    #[arg(long)]
+    json: bool,
+    /// Write the flown trajectory (flown.csv, flown.json) and the SVG plots into DIR.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// The scene file (default: the `scene_file` recorded in TRAJECTORY.json).
+    #[arg(long, value_name = "SCENE")]
+    scene: Option<PathBuf>,
+    /// The true payload mass is X times the planned one (the controller keeps the planned).
+    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 1.0)]
+    payload_mass_scale: f64,
+    /// A constant force on the quadrotor, world frame, N.
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    wind: Option<String>,
+    /// Peak of a 1 s gust on the quadrotor (1 − cos pulse, seeded horizontal direction
+    /// and start), N.
+    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 0.0)]
+    gust: f64,
+    /// Standard deviation of the measurement noise on the payload position (m), payload
+    /// velocity (m/s) and cable direction (rad).
+    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 0.0)]
+    noise: f64,
+    /// Seed of the gust and the noise.
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    seed: u64,
+    /// Initial offset of the payload from the plan's start, world frame, m.
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    offset: Option<String>,
+    /// Integration step and control period, s.
+    #[arg(long, allow_negative_numbers = true, value_name = "H", default_value_t = 0.001)]
+    step: f64,
+    /// Feed forward the plan's jerk interpolated between step centres, with its slope as
+    /// the snap (default: the plan's piecewise-constant jerk, snap 0 inside a step).
+    #[arg(long)]
+    smooth_jerk: bool,
+}
+
+#[derive(Debug, clap::Args)]
 struct CheckArgs {
     /// Scene files.
     #[arg(required = true)]
@@ -278,6 +325,7 @@ where
         Command::Check(args) => check::run(&args),
         Command::Render(args) => render::run(&args),
         Command::Bench(args) => bench::run(&args),
+        Command::Simulate(args) => simulate::run(&args),
     };
     let _ = std::io::stdout().flush();
     code
