@@ -16,7 +16,7 @@ pub const CABLE_FRAME_EPS: f64 = 1e-5;
 /// not in the authors' code (their optimiser never uses it); the default is a
 /// typical value for a 0.7 kg quadrotor, used only by the full model.
 ///
-/// The rotor data (used only by the closed-loop simulator, [`crate::simulate`]):
+/// The rotor data (used only by the closed-loop simulator, [`mod@crate::simulate`]):
 /// per-rotor thrust limits 0.2–5.5 N (the authors' NMPC, safety-replanning-tracking
 /// §3); arm length 0.125 m and torque coefficient 0.013 m are typical values for
 /// a quadrotor of this size (not from the authors), for the X layout of
