@@ -27,6 +27,27 @@ pub fn zoh_step<S: Scalar>(x: &PayloadState<S>, u: &[S; 3], h: S) -> PayloadStat
     out
 }
 
+/// The inner Bernstein control points of the motion inside one ZOH step, per
+/// axis `d`: `[p + v h/3, p + 2 v h/3 + a h²/6, v + a h/2]`.
+///
+/// On `τ ∈ [0, h]` the position is a cubic whose Bernstein control points are
+/// `p_k`, the first two entries and `p_{k+1}`, and the velocity a quadratic with
+/// control points `v_k`, the third entry and `v_{k+1}`; each curve stays in the
+/// convex hull of its control points. So the state bounds hold over the whole
+/// step when they hold at the two knots and at these points (the jerk does not
+/// enter: it only moves the end points). Units: m, m, m/s.
+#[inline]
+pub fn zoh_inner_control_points<S: Scalar>(x: &PayloadState<S>, h: S) -> [[S; 3]; 3] {
+    std::array::from_fn(|d| {
+        let (p, v, a) = (x[d], x[3 + d], x[6 + d]);
+        [
+            p + v * h / 3.0,
+            p + v * h * (2.0 / 3.0) + a * h * h / 6.0,
+            v + a * h / 2.0,
+        ]
+    })
+}
+
 /// The Jacobian of [`zoh_step`] at `(x, u, h)`, in closed form.
 ///
 /// Per axis `d` the step is `Φ_p = p + v h + a h²/2 + u h³/6`,

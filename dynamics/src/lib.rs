@@ -55,6 +55,7 @@ pub use control::{
 pub use error::DynamicsError;
 pub use flatness::{flatness_map, plan_report, FlatOutput, FlatState};
 pub use integrator::{
+    zoh_inner_control_points,
     zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory, PayloadState, ZohJacobian,
     ZohWeightedHessian,
 };

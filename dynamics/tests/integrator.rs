@@ -261,3 +261,34 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The Bernstein form with the inner control points reproduces the motion of
+    /// the step (de Casteljau against `zoh_step` at random τ), so the convex-hull
+    /// bound it gives is a bound of the true motion.
+    #[test]
+    fn inner_control_points_are_the_bernstein_form(
+        x in arb_state(),
+        u in prop::array::uniform3(-10.0f64..10.0),
+        h in 0.01f64..0.5,
+        s in 0.0f64..1.0,
+    ) {
+        let inner = polyfly_dynamics::zoh_inner_control_points(&x, h);
+        let end = zoh_step(&x, &u, h);
+        let at = zoh_step(&x, &u, s * h);
+        let lerp = |a: f64, b: f64| a + s * (b - a);
+        for d in 0..3 {
+            let [b1, b2, c1] = inner[d];
+            // cubic: p_k, b1, b2, p_{k+1}
+            let (q0, q1, q2) = (lerp(x[d], b1), lerp(b1, b2), lerp(b2, end[d]));
+            let (r0, r1) = (lerp(q0, q1), lerp(q1, q2));
+            let p = lerp(r0, r1);
+            prop_assert!((p - at[d]).abs() <= 1e-12 * (1.0 + at[d].abs()), "p {p} vs {}", at[d]);
+            // quadratic: v_k, c1, v_{k+1}
+            let v = lerp(lerp(x[3 + d], c1), lerp(c1, end[3 + d]));
+            prop_assert!((v - at[3 + d]).abs() <= 1e-12 * (1.0 + at[3 + d].abs()), "v {v} vs {}", at[3 + d]);
+        }
+    }
+}

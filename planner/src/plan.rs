@@ -9,7 +9,8 @@ use thiserror::Error;
 use crate::clearance::{clearance_report_with, ClearanceReport, StepDip};
 use crate::guess::{initial_guess, GuessError, GuessOptions, InitialGuess};
 use crate::nlp::{
-    ActivationRule, DtChangeForm, InteriorSample, NlpData, ObstacleData, PlanningNlp, RobotModel,
+    ActivationRule, DtChangeForm, HullRow, InteriorSample, NlpData, ObstacleData, PlanningNlp,
+    RobotModel,
 };
 use crate::scene::{Safety, Scene, VelocityInit};
 use crate::warm_start::{dual_warm_start, dual_warm_start_where, WarmStartReport};
@@ -121,6 +122,10 @@ pub const PROTECT_BAND: f64 = 0.01;
 /// step where it comes within this (m) of the margin.
 pub const SCREEN_BAND: f64 = 0.2;
 
+/// Under continuous safety, a position (m) or velocity (m/s) that leaves its
+/// bound inside a step by more than this gets that step's hull rows.
+pub const BOUND_TOLERANCE: f64 = 1e-6;
+
 /// The watched pairs get samples inside a step so that no body travels more
 /// than this (m, chord between knots, up to 3 samples per step) between two.
 pub const SAMPLE_SPACING: f64 = 0.1;
@@ -205,6 +210,8 @@ pub struct PlanStats {
     pub safety_rounds: usize,
     /// Collision blocks inside steps in the final NLP.
     pub interior_blocks: usize,
+    /// State-bound (hull) rows inside steps in the final NLP.
+    pub hull_rows: usize,
     /// Time of the solver spent in the NLP callbacks, s.
     pub function_eval_time_s: f64,
     /// Number of variables and rows of the NLP.
@@ -541,6 +548,7 @@ pub fn solve_prepared_with<E>(
     let mut rounds = 1;
     let mut interior = interior;
     let mut hot = std::collections::BTreeSet::new();
+    let mut hull: Vec<HullRow> = Vec::new();
     let mut solve_time_s = ts.elapsed().as_secs_f64();
     let report = |traj: &Trajectory, refine_to: f64, list_below: f64| {
         clearance_report_with(
@@ -578,6 +586,7 @@ pub fn solve_prepared_with<E>(
             clearance = report(&traj, floor, floor);
             cuts = below(&clearance.dips);
         }
+        let bound_violations = traj.bound_violations(&data, BOUND_TOLERANCE);
         tracing::debug!(
             round = rounds,
             status = ?result.status,
@@ -586,9 +595,10 @@ pub fn solve_prepared_with<E>(
             sampled_min_m = clearance.min_continuous_m,
             cuts = cuts.len(),
             interior = interior.len(),
+            bound_violations = bound_violations.len(),
             "continuous safety round"
         );
-        if cuts.is_empty() || rounds > MAX_SAFETY_ROUNDS {
+        if (cuts.is_empty() && bound_violations.is_empty()) || rounds > MAX_SAFETY_ROUNDS {
             break (traj, clearance);
         }
         // The pairs that cut, and (first round) those that come within the
@@ -599,15 +609,30 @@ pub fn solve_prepared_with<E>(
                 hot.insert((d.part, d.obstacle));
             }
         }
-        let before = interior.len();
+        let before = (interior.len(), hull.len());
         let travel = traj.step_travel(&scene);
         add_interior_samples(&mut interior, &screen.dips, &cuts, &hot, &travel, &data);
-        if interior.len() == before {
+        // A bound left inside a step: its control points are held within the
+        // bound from now on (a sufficient condition: the convex-hull property).
+        for &(step, component, _) in &bound_violations {
+            let points: &[usize] = if component < 3 { &[0, 1] } else { &[2] };
+            for &point in points {
+                let row = HullRow {
+                    step,
+                    axis: component % 3,
+                    point,
+                };
+                if !hull.contains(&row) {
+                    hull.push(row);
+                }
+            }
+        }
+        if (interior.len(), hull.len()) == before {
             break (traj, clearance);
         }
         // Re-pose and re-solve from the previous solution.
         let tw = Instant::now();
-        let mut next = PlanningNlp::with_interior(data.clone(), &interior);
+        let mut next = PlanningNlp::with_samples(data.clone(), &interior, &hull);
         let (x0, multipliers) = carry_over(&layout, next.layout(), &result);
         let mut x0 = x0;
         let new_blocks =
@@ -663,6 +688,7 @@ pub fn solve_prepared_with<E>(
             solve_time_s,
             safety_rounds: rounds,
             interior_blocks: interior.len(),
+            hull_rows: hull.len(),
             function_eval_time_s: eval_time.as_secs_f64(),
             n_variables: dims.n,
             n_constraints: dims.m,
@@ -962,8 +988,20 @@ impl Trajectory {
     /// at the exact extrema of the polynomials: `v(τ)` is extremal where
     /// `a + uτ = 0`, `p(τ)` where `v(τ) = 0` (roots of `v + aτ + uτ²/2`).
     fn continuous_bound_violation(&self, d: &NlpData) -> f64 {
+        self.bound_violations(d, 0.0)
+            .iter()
+            .map(|v| v.2)
+            .fold(0.0, f64::max)
+    }
+
+    /// Where the position or velocity leaves its bounds inside a step by more
+    /// than `tolerance`: `(step, component 0..6, amount)`, the largest per
+    /// (step, component). Inside a step each velocity component is a quadratic
+    /// and each position component a cubic in τ, so the extrema are at the roots
+    /// of their derivatives, found in closed form.
+    fn bound_violations(&self, d: &NlpData, tolerance: f64) -> Vec<(usize, usize, f64)> {
         let over = |v: f64, lo: f64, hi: f64| (lo - v).max(v - hi).max(0.0);
-        let mut worst: f64 = 0.0;
+        let mut found = Vec::new();
         for (k, &h) in self.dts.iter().enumerate() {
             let (start, u) = (self.state(k), self.jerks[k]);
             let (v, a) = (self.velocities[k], self.accelerations[k]);
@@ -980,15 +1018,21 @@ impl Trajectory {
                 } else if a[j] != 0.0 {
                     times.push(-v[j] / a[j]);
                 }
+                let (mut pos, mut vel): (f64, f64) = (0.0, 0.0);
                 for tau in times.into_iter().filter(|t| *t > 0.0 && *t < h) {
                     let s = zoh_step(&start, &u, tau);
-                    worst = worst
-                        .max(over(s[j], d.position_min[j], d.position_max[j]))
-                        .max(over(s[3 + j], -d.velocity_max[j], d.velocity_max[j]));
+                    pos = pos.max(over(s[j], d.position_min[j], d.position_max[j]));
+                    vel = vel.max(over(s[3 + j], -d.velocity_max[j], d.velocity_max[j]));
+                }
+                if pos > tolerance {
+                    found.push((k, j, pos));
+                }
+                if vel > tolerance {
+                    found.push((k, 3 + j, vel));
                 }
             }
         }
-        worst
+        found
     }
 }
 

@@ -204,11 +204,12 @@ fn print_summary(
         }
     );
     say!(
-        "  safety        {} ({} solve{}, {} collision blocks inside steps); bounds between knots exceeded by {:.1e}",
+        "  safety        {} ({} solve{}, {} collision blocks and {} bound rows inside steps); bounds between knots exceeded by {:.1e}",
         p.safety.as_str(),
         p.stats.safety_rounds,
         if p.stats.safety_rounds == 1 { "" } else { "s" },
         p.stats.interior_blocks,
+        p.stats.hull_rows,
         p.feasibility.continuous_bound_violation
     );
     let f = &p.feasibility;

@@ -22,6 +22,20 @@ pub struct InteriorSample {
     pub fraction: f64,
 }
 
+/// A state-bound row inside a step (continuous safety): inner Bernstein control
+/// point `point` of axis `axis` in step `step` (see
+/// [`polyfly_dynamics::zoh_inner_control_points`]: 0 and 1 position, 2 velocity),
+/// held within the bounds of the knots, so that the bound holds over the step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct HullRow {
+    /// Step index `k < N`.
+    pub step: usize,
+    /// Axis 0, 1, 2 (x, y, z).
+    pub axis: usize,
+    /// 0 or 1: position control points; 2: the velocity control point.
+    pub point: usize,
+}
+
 /// The collision rows and multipliers of one (knot or interior time, obstacle, part).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CollisionBlock {
@@ -59,6 +73,9 @@ pub enum RowKind {
     Rot(usize, usize),
     /// OBCA dual norm `‖A_Oᵀλ_O‖² ≤ 1` of block `i`.
     Norm(usize),
+    /// State bound inside step `k`: control point `point` of axis `axis`
+    /// ([`HullRow`]), `(k, axis, point)`.
+    Hull(usize, usize, usize),
     /// ZOH dynamics `X[j,k+1] − Φ_j(X_k, U_k, dt_k) = 0` (component `j`, step `k`).
     Dyn(usize, usize),
     /// `X[j,N] = goal_j` (all 9, when the goal tolerance is 0).
@@ -106,11 +123,13 @@ impl Layout {
     }
 
     /// Builds the layout. `active(k, m)` says whether obstacle `m` is constrained
-    /// at knot `k`; `interior` adds blocks inside steps (any order).
+    /// at knot `k`; `interior` adds blocks inside steps and `hull` state-bound
+    /// rows inside steps (any order).
     pub fn new(
         data: &NlpData,
         active: &dyn Fn(usize, usize) -> bool,
         interior: &[InteriorSample],
+        hull: &[HullRow],
     ) -> Self {
         let n_knots = data.knots;
         let mut knot_start = Vec::with_capacity(n_knots + 1);
@@ -165,6 +184,10 @@ impl Layout {
             }
             knot_blocks.push(first..blocks.len());
             rows.extend((0..9).map(|j| RowKind::Dyn(j, k)));
+            let mut step_hull: Vec<&HullRow> = hull.iter().filter(|h| h.step == k).collect();
+            step_hull.sort();
+            step_hull.dedup();
+            rows.extend(step_hull.iter().map(|h| RowKind::Hull(k, h.axis, h.point)));
         }
         knot_start.push(next);
         next += 9;
@@ -244,6 +267,7 @@ impl Layout {
                 format!("obca_norm[{o},{p},{k}]")
             }
             RowKind::Dyn(c, k) => format!("dyn[{c},{k}]"),
+            RowKind::Hull(k, axis, point) => format!("hull[{point},{axis},{k}]"),
             RowKind::GoalEq(c) => format!("goal[{c}]"),
             RowKind::Rest(c) => format!("rest_goal[{c}]"),
         })

@@ -34,10 +34,11 @@ pub mod objective;
 pub mod pose;
 
 pub use data::{ActivationRule, BodyPart, BodyRotation, DtChangeForm, NlpData, ObstacleData};
-pub use layout::{CollisionBlock, InteriorSample, Layout, RowKind};
+pub use layout::{CollisionBlock, HullRow, InteriorSample, Layout, RowKind};
 pub use models::{RobotModel, UnknownModel};
 
-use polyfly_dynamics::{zoh_jacobian, zoh_step, zoh_weighted_hessian};
+use polyfly_dynamics::{zoh_inner_control_points, zoh_jacobian, zoh_step, zoh_weighted_hessian};
+use polyfly_solver::ad::Dual2;
 use polyfly_geometry::{BlockVar, BoxObcaBlock, PoseJet};
 use polyfly_solver::{EvalError, InitialMultipliers, NlpDims, NlpProblem, SparsityPattern};
 use pose::INTERIOR_THETA;
@@ -71,6 +72,8 @@ pub struct PlanningNlp {
     dyn_row: Vec<usize>,
     /// The `DtChange` row of each step (`usize::MAX` if none).
     dt_row: Vec<usize>,
+    /// The `Hull` rows of each step.
+    hull_rows: Vec<Vec<usize>>,
 }
 
 /// Receives the entries of a sparse matrix in a fixed traversal order.
@@ -114,6 +117,12 @@ impl<S: Sink> Lower<'_, S> {
 /// The global column of a block's local variable. At a knot `θ = a_k`; inside
 /// step `k`, `θ = (v_k, a_k, u_k, dt_k)` (see [`pose`]).
 #[inline]
+/// The variables a hull row depends on: `(p_axis, v_axis, a_axis)` at knot `k`
+/// and `dt_k`.
+fn hull_columns(l: &Layout, k: usize, axis: usize) -> [usize; 4] {
+    [l.x(k, axis), l.x(k, 3 + axis), l.x(k, 6 + axis), l.dt(k)]
+}
+
 fn block_column(l: &Layout, b: &CollisionBlock, v: BlockVar) -> usize {
     let k = b.knot;
     match v {
@@ -137,15 +146,23 @@ impl PlanningNlp {
     /// Builds the NLP with collision rows at the knots and at the given interior
     /// samples of the steps (continuous safety).
     pub fn with_interior(data: NlpData, interior: &[InteriorSample]) -> Self {
+        Self::with_samples(data, interior, &[])
+    }
+
+    /// The NLP with collision blocks (`interior`) and state-bound rows (`hull`)
+    /// inside steps (continuous safety).
+    pub fn with_samples(data: NlpData, interior: &[InteriorSample], hull: &[HullRow]) -> Self {
         let active = activation_mask(&data);
         let n_obs = data.obstacles.len();
-        let layout = Layout::new(&data, &|k, m| active[k * n_obs + m], interior);
+        let layout = Layout::new(&data, &|k, m| active[k * n_obs + m], interior, hull);
         let mut dyn_row = vec![0; data.knots];
         let mut dt_row = vec![usize::MAX; data.knots];
+        let mut hull_rows = vec![Vec::new(); data.knots];
         for (r, kind) in layout.rows.iter().enumerate() {
             match *kind {
                 RowKind::Dyn(0, k) => dyn_row[k] = r,
                 RowKind::DtChange(k) => dt_row[k] = r,
+                RowKind::Hull(k, ..) => hull_rows[k].push(r),
                 _ => {}
             }
         }
@@ -171,6 +188,7 @@ impl PlanningNlp {
             multipliers: None,
             dyn_row,
             dt_row,
+            hull_rows,
         };
         let x0 = nlp.x0.clone();
         nlp.update_poses(&x0);
@@ -376,8 +394,31 @@ impl PlanningNlp {
                     sink.put(r, l.dt(k), -jac.d_h[j]);
                 }
                 RowKind::GoalEq(j) | RowKind::Rest(j) => sink.put(r, l.x(n, j), 1.0),
+                RowKind::Hull(k, axis, point) => {
+                    let jet = self.hull_point(x, k, axis, point);
+                    for (c, col) in hull_columns(l, k, axis).into_iter().enumerate() {
+                        sink.put(r, col, jet.gradient()[c]);
+                    }
+                }
             }
         }
+    }
+
+    /// A hull row's control point with its derivatives by
+    /// `(p_axis, v_axis, a_axis, dt_k)` ([`hull_columns`]).
+    fn hull_point(&self, x: &[f64], k: usize, axis: usize, point: usize) -> Dual2<4> {
+        let l = &self.layout;
+        let seeds = Dual2::<4>::variables([
+            x[l.x(k, axis)],
+            x[l.x(k, 3 + axis)],
+            x[l.x(k, 6 + axis)],
+            x[l.dt(k)],
+        ]);
+        let mut state = [Dual2::<4>::constant(0.0); 9];
+        for c in 0..3 {
+            state[3 * c + axis] = seeds[c];
+        }
+        zoh_inner_control_points(&state, seeds[3])[axis][point]
     }
 
     fn hessian_traverse<S: Sink>(&self, x: &[f64], of: f64, y: &[f64], sink: &mut S) {
@@ -418,6 +459,18 @@ impl PlanningNlp {
             h.put(l.dt(k), l.dt(k), diag);
             if k >= 1 {
                 h.put(l.dt(k), l.dt(k - 1), -w.dt_change - 2.0 * row_y(k));
+            }
+            // State-bound rows inside step k.
+            for &r in &self.hull_rows[k] {
+                if let RowKind::Hull(_, axis, point) = l.rows[r] {
+                    let jet = self.hull_point(x, k, axis, point);
+                    let cols = hull_columns(l, k, axis);
+                    for p in 0..4 {
+                        for q in 0..=p {
+                            h.put(cols[p], cols[q], y[r] * jet.hessian_entry(p, q));
+                        }
+                    }
+                }
             }
             // Collision blocks of knot k: the a_k a_k entries summed over its blocks.
             let mut aa = [[0.0; 3]; 3];
@@ -579,6 +632,10 @@ impl NlpProblem for PlanningNlp {
                 }
                 RowKind::Dist(_) => (d.margin, f64::INFINITY),
                 RowKind::Norm(_) => (f64::NEG_INFINITY, 1.0),
+                RowKind::Hull(_, axis, point) if point < 2 => {
+                    (d.position_min[axis], d.position_max[axis])
+                }
+                RowKind::Hull(_, axis, _) => (-d.velocity_max[axis], d.velocity_max[axis]),
                 _ => (0.0, 0.0),
             };
             g_l[r] = lo;
@@ -666,6 +723,9 @@ impl NlpProblem for PlanningNlp {
                 }
                 RowKind::GoalEq(j) => g[r] = x[l.x(n, j)] - if j < 3 { d.goal[j] } else { 0.0 },
                 RowKind::Rest(j) => g[r] = x[l.x(n, j)],
+                RowKind::Hull(k, axis, point) => {
+                    g[r] = zoh_inner_control_points(&self.state(x, k), x[l.dt(k)])[axis][point];
+                }
             }
         }
         Ok(())

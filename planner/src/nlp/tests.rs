@@ -114,10 +114,31 @@ fn dense_from(p: &SparsityPattern, v: &[f64], rows: usize, cols: usize) -> Vec<V
     d
 }
 
+/// The small NLP with collision blocks and hull rows inside steps (continuous
+/// safety), on two steps and every hull point.
+fn with_samples(data: NlpData) -> PlanningNlp {
+    let interior = [
+        InteriorSample { step: 1, obstacle: 0, part: 0, fraction: 0.5 },
+        InteriorSample { step: 2, obstacle: 0, part: 1, fraction: 0.3 },
+    ];
+    let hull: Vec<HullRow> = (0..3)
+        .flat_map(|point| (0..3).map(move |axis| HullRow { step: 1 + axis % 2, axis, point }))
+        .collect();
+    PlanningNlp::with_samples(data, &interior, &hull)
+}
+
 #[test]
 fn jacobian_matches_finite_differences() {
-    for (tol, form) in [(0.05, DtChangeForm::Squared), (0.0, DtChangeForm::Linear)] {
-        let mut nlp = PlanningNlp::new(small_data(tol, form));
+    for (tol, form, samples) in [
+        (0.05, DtChangeForm::Squared, false),
+        (0.0, DtChangeForm::Linear, false),
+        (0.05, DtChangeForm::Squared, true),
+    ] {
+        let mut nlp = if samples {
+            with_samples(small_data(tol, form))
+        } else {
+            PlanningNlp::new(small_data(tol, form))
+        };
         let dims = nlp.dims();
         let x = test_point(&nlp, 7);
         let pat = nlp.jacobian_structure();
@@ -152,7 +173,17 @@ fn jacobian_matches_finite_differences() {
 
 #[test]
 fn hessian_matches_finite_differences_of_the_lagrangian_gradient() {
-    let mut nlp = PlanningNlp::new(small_data(0.05, DtChangeForm::Squared));
+    for samples in [false, true] {
+        hessian_check(samples);
+    }
+}
+
+fn hessian_check(samples: bool) {
+    let mut nlp = if samples {
+        with_samples(small_data(0.05, DtChangeForm::Squared))
+    } else {
+        PlanningNlp::new(small_data(0.05, DtChangeForm::Squared))
+    };
     let dims = nlp.dims();
     let x = test_point(&nlp, 11);
     let y: Vec<f64> = (0..dims.m)
@@ -199,6 +230,37 @@ fn hessian_matches_finite_differences_of_the_lagrangian_gradient() {
             );
         }
     }
+}
+
+/// The hull rows are the inner control points of the step's motion
+/// (values against `zoh_inner_control_points` at the same point).
+#[test]
+fn hull_rows_hold_the_inner_control_points() {
+    let mut nlp = with_samples(small_data(0.05, DtChangeForm::Squared));
+    let x = test_point(&nlp, 3);
+    let dims = nlp.dims();
+    let mut g = vec![0.0; dims.m];
+    nlp.eval_g(&x, &mut g).unwrap();
+    let (mut gl, mut gu) = (vec![0.0; dims.m], vec![0.0; dims.m]);
+    let (mut xl, mut xu) = (vec![0.0; dims.n], vec![0.0; dims.n]);
+    nlp.bounds(&mut xl, &mut xu, &mut gl, &mut gu);
+    let l = nlp.layout().clone();
+    let mut seen = 0;
+    for (r, kind) in l.rows.iter().enumerate() {
+        if let RowKind::Hull(k, axis, point) = *kind {
+            let cp = zoh_inner_control_points(&nlp.state(&x, k), x[l.dt(k)]);
+            assert_eq!(g[r], cp[axis][point]);
+            let d = nlp.data();
+            let expect = if point < 2 {
+                (d.position_min[axis], d.position_max[axis])
+            } else {
+                (-d.velocity_max[axis], d.velocity_max[axis])
+            };
+            assert_eq!((gl[r], gu[r]), expect, "bounds of {}", nlp.constraint_name(r).unwrap());
+            seen += 1;
+        }
+    }
+    assert_eq!(seen, 9);
 }
 
 #[test]

@@ -113,6 +113,9 @@ pub fn assert_continuous(name: &str) {
         p.clearance.certified_m <= p.clearance.min_continuous_m,
         "{s}"
     );
+    // The position and velocity bounds hold between the knots too (hull rows),
+    // to the solver's tolerance.
+    assert!(p.feasibility.continuous_bound_violation <= 1e-6, "{s}");
 }
 
 /// `|T − paper| ≤ 2 %` with the paper's formulation (`--safety knots`).
