@@ -48,8 +48,9 @@ fn json_prints_one_object_per_run() {
     for r in &runs {
         assert_eq!(r["iterations"], 3);
         assert_eq!(r["status"], "max_iterations");
-        // The 11 keys of the contract and the 7 of continuous safety.
-        assert_eq!(r.as_object().unwrap().len(), 18, "{r}");
+        // The 11 keys of the contract, the 7 of continuous safety and the 3 of
+        // the solver's work (factorizations, evaluation_s, linear_algebra_s).
+        assert_eq!(r.as_object().unwrap().len(), 21, "{r}");
         for key in [
             "certified_clearance_m",
             "margin_certified",
@@ -58,6 +59,9 @@ fn json_prints_one_object_per_run() {
             "total_time_s",
             "safety",
             "safety_rounds",
+            "factorizations",
+            "evaluation_s",
+            "linear_algebra_s",
         ] {
             assert!(r.get(key).is_some(), "{key} missing: {r}");
         }

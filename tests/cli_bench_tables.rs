@@ -257,8 +257,8 @@ fn json_lines_carry_the_variant_trial_and_seed() {
     }
     assert_eq!(seen, expected);
     for r in &runs {
-        // The 18 keys of `plan --json`, then variant, trial, seed.
-        assert_eq!(r.as_object().unwrap().len(), 21, "{r}");
+        // The 21 keys of `plan --json`, then variant, trial, seed.
+        assert_eq!(r.as_object().unwrap().len(), 24, "{r}");
         assert_eq!(r["scene"], "maze_7");
         assert_eq!(r["status"], "max_iterations");
     }

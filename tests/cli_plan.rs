@@ -67,7 +67,7 @@ fn floats(v: &Value) -> Vec<f64> {
     serde_json::from_value(v.clone()).unwrap()
 }
 
-const SUMMARY_KEYS: [&str; 18] = [
+const SUMMARY_KEYS: [&str; 21] = [
     "scene",
     "model",
     "status",
@@ -86,6 +86,9 @@ const SUMMARY_KEYS: [&str; 18] = [
     "total_time_s",
     "safety",
     "safety_rounds",
+    "factorizations",
+    "evaluation_s",
+    "linear_algebra_s",
 ];
 
 /// Checks trajectory.json against the summary and itself; returns N.
@@ -228,6 +231,14 @@ fn plan_json_and_out_files() {
     );
     assert_eq!(summary["scene"], "tiny");
     assert_eq!(summary["model"], "polyfly");
+    // Our solver factorizes at least once per iteration, and the time split is
+    // part of the solver time.
+    let iterations = summary["iterations"].as_u64().unwrap();
+    let factorizations = summary["factorizations"].as_u64().unwrap();
+    assert!(factorizations >= iterations, "{summary}");
+    let split = summary["evaluation_s"].as_f64().unwrap()
+        + summary["linear_algebra_s"].as_f64().unwrap();
+    assert!(split <= summary["solver_time_s"].as_f64().unwrap() + 1e-9, "{summary}");
     let status = summary["status"].as_str().unwrap();
     let expected_code = if status == "solved" || status == "acceptable" {
         0

@@ -91,6 +91,12 @@ pub struct PlanSummary {
     /// Largest violation of the position and velocity bounds between the knots, in
     /// the bounds' units.
     pub continuous_bound_violation: f64,
+    /// KKT factorizations of all solves (`null` when the solver does not report them).
+    pub factorizations: Option<usize>,
+    /// Solver time in the NLP callbacks (function and derivative evaluations), s.
+    pub evaluation_s: f64,
+    /// Solver time in linear algebra, s (`null` when the solver does not report it).
+    pub linear_algebra_s: Option<f64>,
 }
 
 /// The tolerance (m) of `margin_certified`: certified clearance ≥ margin − this.
@@ -119,6 +125,9 @@ impl PlanSummary {
             margin_certified: plan.clearance.certified_m
                 >= plan.margin_m - MARGIN_CERTIFIED_TOLERANCE,
             continuous_bound_violation: plan.feasibility.continuous_bound_violation,
+            factorizations: plan.stats.factorizations,
+            evaluation_s: plan.stats.function_eval_time_s,
+            linear_algebra_s: plan.stats.linear_algebra_time_s,
         }
     }
 

@@ -214,6 +214,12 @@ pub struct PlanStats {
     pub hull_rows: usize,
     /// Time of the solver spent in the NLP callbacks, s.
     pub function_eval_time_s: f64,
+    /// KKT factorizations of all solves (restoration included); `None` when the
+    /// solver does not report them (Ipopt through its C interface).
+    pub factorizations: Option<usize>,
+    /// Time of the solver spent in linear algebra (factorizations and solves), s;
+    /// `None` when the solver does not report it.
+    pub linear_algebra_time_s: Option<f64>,
     /// Number of variables and rows of the NLP.
     pub n_variables: usize,
     /// Number of rows of the NLP.
@@ -545,6 +551,8 @@ pub fn solve_prepared_with<E>(
     let mut result = solve(nlp, settings.clone())?;
     let mut iterations = result.iterations;
     let mut eval_time = result.stats.function_eval_time;
+    let mut linear_algebra = LinearAlgebraTally::default();
+    linear_algebra.add(&result);
     let mut rounds = 1;
     let mut interior = interior;
     let mut hot = std::collections::BTreeSet::new();
@@ -650,6 +658,7 @@ pub fn solve_prepared_with<E>(
         solve_time_s += ts.elapsed().as_secs_f64();
         iterations += result.iterations;
         eval_time += result.stats.function_eval_time;
+        linear_algebra.add(&result);
         rounds += 1;
     };
     let x = result.x.clone();
@@ -690,6 +699,8 @@ pub fn solve_prepared_with<E>(
             interior_blocks: interior.len(),
             hull_rows: hull.len(),
             function_eval_time_s: eval_time.as_secs_f64(),
+            factorizations: linear_algebra.reported.then_some(linear_algebra.factorizations),
+            linear_algebra_time_s: linear_algebra.reported.then_some(linear_algebra.time_s),
             n_variables: dims.n,
             n_constraints: dims.m,
             constraint_violation: result.constraint_violation,
@@ -753,6 +764,27 @@ fn add_interior_samples(
                 fraction,
             });
         }
+    }
+}
+
+/// Factorizations and linear-algebra time summed over the solves of a plan.
+#[derive(Default)]
+struct LinearAlgebraTally {
+    factorizations: usize,
+    time_s: f64,
+    /// Every solve reported them (a solver that ran iterations without a
+    /// factorization does not count them: Ipopt's C interface).
+    reported: bool,
+    solves: usize,
+}
+
+impl LinearAlgebraTally {
+    fn add(&mut self, r: &polyfly_solver::SolveResult) {
+        let reported = r.stats.n_factorizations > 0 || r.iterations == 0;
+        self.reported = reported && (self.solves == 0 || self.reported);
+        self.solves += 1;
+        self.factorizations += r.stats.n_factorizations;
+        self.time_s += r.stats.linear_algebra_time.as_secs_f64();
     }
 }
 

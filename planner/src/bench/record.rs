@@ -62,6 +62,12 @@ pub struct RunMetrics {
     pub safety_rounds: usize,
     /// Largest excess of the position and velocity bounds between the knots.
     pub continuous_bound_violation: f64,
+    /// KKT factorizations of all solves (`None`: not reported by the solver).
+    pub factorizations: Option<usize>,
+    /// Solver time in the NLP callbacks, s.
+    pub evaluation_s: f64,
+    /// Solver time in linear algebra, s (`None`: not reported by the solver).
+    pub linear_algebra_s: Option<f64>,
 }
 
 impl RunMetrics {
@@ -85,6 +91,9 @@ impl RunMetrics {
             safety: plan.safety,
             safety_rounds: plan.stats.safety_rounds,
             continuous_bound_violation: plan.feasibility.continuous_bound_violation,
+            factorizations: plan.stats.factorizations,
+            evaluation_s: plan.stats.function_eval_time_s,
+            linear_algebra_s: plan.stats.linear_algebra_time_s,
         }
     }
 }
@@ -227,6 +236,9 @@ impl RunRecord {
             total_time_s: m.solve_time_s,
             safety: m.safety.as_str().to_string(),
             safety_rounds: m.safety_rounds,
+            factorizations: m.factorizations,
+            evaluation_s: m.evaluation_s,
+            linear_algebra_s: m.linear_algebra_s,
         })
     }
 }

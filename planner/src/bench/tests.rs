@@ -45,6 +45,9 @@ fn planned(
             safety: crate::scene::Safety::Continuous,
             safety_rounds: 1,
             continuous_bound_violation: 0.0,
+            factorizations: Some(iterations),
+            evaluation_s: iterations as f64 / 400.0,
+            linear_algebra_s: Some(iterations as f64 / 400.0),
         }),
     }
 }
