@@ -236,9 +236,12 @@ fn plan_json_and_out_files() {
     let iterations = summary["iterations"].as_u64().unwrap();
     let factorizations = summary["factorizations"].as_u64().unwrap();
     assert!(factorizations >= iterations, "{summary}");
-    let split = summary["evaluation_s"].as_f64().unwrap()
-        + summary["linear_algebra_s"].as_f64().unwrap();
-    assert!(split <= summary["solver_time_s"].as_f64().unwrap() + 1e-9, "{summary}");
+    let split =
+        summary["evaluation_s"].as_f64().unwrap() + summary["linear_algebra_s"].as_f64().unwrap();
+    assert!(
+        split <= summary["solver_time_s"].as_f64().unwrap() + 1e-9,
+        "{summary}"
+    );
     let status = summary["status"].as_str().unwrap();
     let expected_code = if status == "solved" || status == "acceptable" {
         0

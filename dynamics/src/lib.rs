@@ -55,9 +55,8 @@ pub use control::{
 pub use error::DynamicsError;
 pub use flatness::{flatness_map, plan_report, FlatOutput, FlatState};
 pub use integrator::{
-    zoh_inner_control_points,
-    zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory, PayloadState, ZohJacobian,
-    ZohWeightedHessian,
+    zoh_inner_control_points, zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory,
+    PayloadState, ZohJacobian, ZohWeightedHessian,
 };
 pub use model::{
     cable_tension, cable_tension_forced, full_dynamics, full_dynamics_forced, rk4_step,

@@ -586,7 +586,10 @@ pub fn solve_prepared_with<E>(
         // cheap pass finds no cut.
         let screen = report(&traj, f64::NEG_INFINITY, data.margin + SCREEN_BAND);
         let below = |dips: &[StepDip]| -> Vec<StepDip> {
-            dips.iter().filter(|d| d.distance_m < floor).copied().collect()
+            dips.iter()
+                .filter(|d| d.distance_m < floor)
+                .copied()
+                .collect()
         };
         let mut cuts = below(&screen.dips);
         let mut clearance = screen.clone();
@@ -611,7 +614,11 @@ pub fn solve_prepared_with<E>(
         }
         // The pairs that cut, and (first round) those that come within the
         // protection band of the margin, are watched from now on.
-        let protect = if rounds == 1 { data.margin + PROTECT_BAND } else { floor };
+        let protect = if rounds == 1 {
+            data.margin + PROTECT_BAND
+        } else {
+            floor
+        };
         for d in screen.dips.iter().chain(&cuts) {
             if d.distance_m < protect {
                 hot.insert((d.part, d.obstacle));
@@ -699,7 +706,9 @@ pub fn solve_prepared_with<E>(
             interior_blocks: interior.len(),
             hull_rows: hull.len(),
             function_eval_time_s: eval_time.as_secs_f64(),
-            factorizations: linear_algebra.reported.then_some(linear_algebra.factorizations),
+            factorizations: linear_algebra
+                .reported
+                .then_some(linear_algebra.factorizations),
             linear_algebra_time_s: linear_algebra.reported.then_some(linear_algebra.time_s),
             n_variables: dims.n,
             n_constraints: dims.m,
@@ -926,8 +935,7 @@ impl Trajectory {
         };
         (0..self.dts.len())
             .map(|k| {
-                chord(&self.positions[k], &self.positions[k + 1])
-                    .max(chord(&quad[k], &quad[k + 1]))
+                chord(&self.positions[k], &self.positions[k + 1]).max(chord(&quad[k], &quad[k + 1]))
             })
             .collect()
     }

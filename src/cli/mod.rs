@@ -270,18 +270,33 @@ struct SimulateArgs {
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
     /// The true payload mass is X times the planned one (the controller keeps the planned).
-    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 1.0)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "X",
+        default_value_t = 1.0
+    )]
     payload_mass_scale: f64,
     /// A constant force on the quadrotor, world frame, N.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     wind: Option<String>,
     /// Peak of a 1 s gust on the quadrotor (1 − cos pulse, seeded horizontal direction
     /// and start), N.
-    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 0.0)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "X",
+        default_value_t = 0.0
+    )]
     gust: f64,
     /// Standard deviation of the measurement noise on the payload position (m), payload
     /// velocity (m/s) and cable direction (rad).
-    #[arg(long, allow_negative_numbers = true, value_name = "X", default_value_t = 0.0)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "X",
+        default_value_t = 0.0
+    )]
     noise: f64,
     /// Seed of the gust and the noise.
     #[arg(long, value_name = "S", default_value_t = 0)]
@@ -290,7 +305,12 @@ struct SimulateArgs {
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     offset: Option<String>,
     /// Integration step and control period, s.
-    #[arg(long, allow_negative_numbers = true, value_name = "H", default_value_t = 0.001)]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        value_name = "H",
+        default_value_t = 0.001
+    )]
     step: f64,
     /// Feed forward the plan's jerk interpolated between step centres, with its slope as
     /// the snap (default: the plan's piecewise-constant jerk, snap 0 inside a step).

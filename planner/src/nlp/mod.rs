@@ -38,8 +38,8 @@ pub use layout::{CollisionBlock, HullRow, InteriorSample, Layout, RowKind};
 pub use models::{RobotModel, UnknownModel};
 
 use polyfly_dynamics::{zoh_inner_control_points, zoh_jacobian, zoh_step, zoh_weighted_hessian};
-use polyfly_solver::ad::Dual2;
 use polyfly_geometry::{BlockVar, BoxObcaBlock, PoseJet};
+use polyfly_solver::ad::Dual2;
 use polyfly_solver::{EvalError, InitialMultipliers, NlpDims, NlpProblem, SparsityPattern};
 use pose::INTERIOR_THETA;
 

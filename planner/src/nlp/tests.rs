@@ -118,11 +118,27 @@ fn dense_from(p: &SparsityPattern, v: &[f64], rows: usize, cols: usize) -> Vec<V
 /// safety), on two steps and every hull point.
 fn with_samples(data: NlpData) -> PlanningNlp {
     let interior = [
-        InteriorSample { step: 1, obstacle: 0, part: 0, fraction: 0.5 },
-        InteriorSample { step: 2, obstacle: 0, part: 1, fraction: 0.3 },
+        InteriorSample {
+            step: 1,
+            obstacle: 0,
+            part: 0,
+            fraction: 0.5,
+        },
+        InteriorSample {
+            step: 2,
+            obstacle: 0,
+            part: 1,
+            fraction: 0.3,
+        },
     ];
     let hull: Vec<HullRow> = (0..3)
-        .flat_map(|point| (0..3).map(move |axis| HullRow { step: 1 + axis % 2, axis, point }))
+        .flat_map(|point| {
+            (0..3).map(move |axis| HullRow {
+                step: 1 + axis % 2,
+                axis,
+                point,
+            })
+        })
         .collect();
     PlanningNlp::with_samples(data, &interior, &hull)
 }
@@ -256,7 +272,12 @@ fn hull_rows_hold_the_inner_control_points() {
             } else {
                 (-d.velocity_max[axis], d.velocity_max[axis])
             };
-            assert_eq!((gl[r], gu[r]), expect, "bounds of {}", nlp.constraint_name(r).unwrap());
+            assert_eq!(
+                (gl[r], gu[r]),
+                expect,
+                "bounds of {}",
+                nlp.constraint_name(r).unwrap()
+            );
             seen += 1;
         }
     }
