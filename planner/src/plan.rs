@@ -102,6 +102,13 @@ impl PlanOptions {
         // times within 2 %, 0.1 lands maze_2 in a 5.02 s local optimum, 0.01 maze_6 at
         // 5.42 s). The cold start keeps Ipopt's (and the authors') 0.1.
         s.mu_init = if self.cold_duals { 0.1 } else { WARM_MU_INIT };
+        // Ipopt's trial sequence of the inertia correction, not the solver's
+        // default memory of failed decreases: with the memory (hold 8, probe gap
+        // 32) maze_5 from the guess of seed 2 ends `infeasible` (466 iterations,
+        // in both safety modes), with Ipopt's sequence it solves (454 iterations,
+        // T 4.066 s); measured on 615c471.
+        s.perturbation_hold_max = 0;
+        s.unperturbed_probe_gap_max = 2;
         s
     }
 }
