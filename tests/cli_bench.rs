@@ -51,18 +51,7 @@ fn json_prints_one_object_per_run() {
         // The 11 keys of the contract, the 7 of continuous safety and the 3 of
         // the solver's work (factorizations, evaluation_s, linear_algebra_s).
         assert_eq!(r.as_object().unwrap().len(), 21, "{r}");
-        for key in [
-            "certified_clearance_m",
-            "margin_certified",
-            "continuous_bound_violation",
-            "solver_time_s",
-            "total_time_s",
-            "safety",
-            "safety_rounds",
-            "factorizations",
-            "evaluation_s",
-            "linear_algebra_s",
-        ] {
+        for key in common::SUMMARY_KEYS {
             assert!(r.get(key).is_some(), "{key} missing: {r}");
         }
     }

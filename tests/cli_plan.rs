@@ -6,6 +6,9 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+#[allow(dead_code)]
+mod common;
+
 /// A small scene (one post, N = 20) that plans in well under a second.
 const TINY: &str = r#"format = "polyfly-scene/1"
 name = "tiny"
@@ -66,30 +69,6 @@ fn vec3s(v: &Value) -> Vec<[f64; 3]> {
 fn floats(v: &Value) -> Vec<f64> {
     serde_json::from_value(v.clone()).unwrap()
 }
-
-const SUMMARY_KEYS: [&str; 21] = [
-    "scene",
-    "model",
-    "status",
-    "duration_s",
-    "path_length_m",
-    "iterations",
-    "solve_time_s",
-    "objective",
-    "min_clearance_knots_m",
-    "min_clearance_continuous_m",
-    "collision_free",
-    "certified_clearance_m",
-    "margin_certified",
-    "continuous_bound_violation",
-    "solver_time_s",
-    "total_time_s",
-    "safety",
-    "safety_rounds",
-    "factorizations",
-    "evaluation_s",
-    "linear_algebra_s",
-];
 
 /// Checks trajectory.json against the summary and itself; returns N.
 fn check_trajectory_json(dir: &Path, summary: &Value) -> usize {
@@ -218,7 +197,7 @@ fn plan_json_and_out_files() {
         s(&out_dir),
     ]);
     let summary = stdout_json(&out);
-    for key in SUMMARY_KEYS {
+    for key in common::SUMMARY_KEYS {
         assert!(
             summary.get(key).is_some(),
             "--json lacks `{key}`: {summary}"
@@ -226,7 +205,7 @@ fn plan_json_and_out_files() {
     }
     assert_eq!(
         summary.as_object().unwrap().len(),
-        SUMMARY_KEYS.len(),
+        common::SUMMARY_KEYS.len(),
         "{summary}"
     );
     assert_eq!(summary["scene"], "tiny");

@@ -451,9 +451,6 @@ pub struct PreparedNlp {
     pub nlp: PlanningNlp,
     /// The warm start (`None` with `cold_duals`).
     pub warm_start: Option<WarmStartReport>,
-    /// The collision blocks inside steps that the NLP starts with (continuous
-    /// safety: where the guess passes close to an obstacle).
-    pub interior: Vec<InteriorSample>,
     /// Wall time of the guess, s.
     pub guess_time_s: f64,
 }
@@ -473,8 +470,7 @@ pub fn prepare_nlp(scene: &Scene, opts: &PlanOptions) -> Result<PreparedNlp, Pla
     let guess_time_s = t0.elapsed().as_secs_f64();
     let n = scene.planner.knots;
     let data = nlp_data(&scene, opts.model, guess.positions.clone(), opts);
-    let interior = Vec::new();
-    let mut nlp = PlanningNlp::with_interior(data, &interior);
+    let mut nlp = PlanningNlp::new(data);
     let states: Vec<[f64; 9]> = (0..=n)
         .map(|k| {
             let mut s = [0.0; 9];
@@ -496,7 +492,6 @@ pub fn prepare_nlp(scene: &Scene, opts: &PlanOptions) -> Result<PreparedNlp, Pla
         guess,
         nlp,
         warm_start,
-        interior,
         guess_time_s,
     })
 }
@@ -542,7 +537,6 @@ pub fn solve_prepared_with<E>(
         guess,
         nlp,
         warm_start,
-        interior,
         guess_time_s,
     } = prepared;
     let mut warm_start_time_s = warm_start.as_ref().map_or(0.0, |w| w.time_s);
@@ -561,7 +555,7 @@ pub fn solve_prepared_with<E>(
     let mut linear_algebra = LinearAlgebraTally::default();
     linear_algebra.add(&result);
     let mut rounds = 1;
-    let mut interior = interior;
+    let mut interior: Vec<InteriorSample> = Vec::new();
     let mut hot = std::collections::BTreeSet::new();
     let mut hull: Vec<HullRow> = Vec::new();
     let mut solve_time_s = ts.elapsed().as_secs_f64();

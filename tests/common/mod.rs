@@ -10,3 +10,30 @@ pub fn polyfly(args: &[&str]) -> Output {
         .output()
         .expect("the polyfly binary runs")
 }
+
+/// The keys of `plan --json`, which every `bench --json` line carries too (the
+/// table runs add `variant`, `trial`, `seed`).
+#[allow(dead_code)]
+pub const SUMMARY_KEYS: [&str; 21] = [
+    "scene",
+    "model",
+    "status",
+    "duration_s",
+    "path_length_m",
+    "iterations",
+    "solve_time_s",
+    "objective",
+    "min_clearance_knots_m",
+    "min_clearance_continuous_m",
+    "collision_free",
+    "certified_clearance_m",
+    "margin_certified",
+    "continuous_bound_violation",
+    "solver_time_s",
+    "total_time_s",
+    "safety",
+    "safety_rounds",
+    "factorizations",
+    "evaluation_s",
+    "linear_algebra_s",
+];
