@@ -13,8 +13,15 @@ use ad_support::*;
 use polyfly_ad::{Dual, Dual2, Scalar};
 use proptest::prelude::*;
 
+/// The size of the terms a test function sums, `|p·(x₁ + 2)| + |x₂·p²|`: when they
+/// cancel, two correct implementations of `p` differ by a few ulps of the terms,
+/// not of the (smaller) sum.
+trait Magnitude {
+    fn magnitude(&self, x: &[f64; 3]) -> f64;
+}
+
 /// Runs every check on one test function at one point.
-fn check_all<F: TestFn<3>>(f: &F, x: &[f64; 3]) -> Result<(), String> {
+fn check_all<F: TestFn<3> + Magnitude>(f: &F, x: &[f64; 3]) -> Result<(), String> {
     let value = f.eval(x);
     let (v1, g1) = ours_grad(f, x);
     let (v2, g2, h2) = ours_hess(f, x);
@@ -23,7 +30,12 @@ fn check_all<F: TestFn<3>>(f: &F, x: &[f64; 3]) -> Result<(), String> {
         return Err(format!("values differ: f64 {value}, Dual {v1}, Dual2 {v2}"));
     }
     let (vn, gn) = nd_grad(f, x);
-    check_close(v1, vn, 1e-14, "value vs num-dual")?;
+    let terms = f.magnitude(x);
+    if (v1 - vn).abs() > 1e-14 * (1.0 + terms) {
+        return Err(format!(
+            "value vs num-dual: {v1} vs {vn} (terms of size {terms})"
+        ));
+    }
     check_vec(&g1, &gn, 1e-12, "Dual gradient vs num-dual")?;
     let gfd = fd_grad(|z| f.eval(z), x, 1e-6);
     check_vec(&g1, &gfd, 1e-6, "Dual gradient vs finite differences")?;
@@ -38,11 +50,21 @@ fn check_all<F: TestFn<3>>(f: &F, x: &[f64; 3]) -> Result<(), String> {
         1e-6,
         "Dual2 Hessian vs differences of the gradient",
     )?;
-    // Second differences of the values only: independent of any AD.
-    // Error model: truncation O(h²) plus rounding ε|F|/h² of the four values.
+    // Second differences of the values only: independent of any AD. One
+    // Richardson step on steps h and h/2 cancels the O(h²) truncation term
+    // (which grows with the fourth derivative, large near a pole or the ends of
+    // asin/acos), leaving O(h⁴); rounding is ε|F|/h² of the values, amplified by
+    // (4·4 + 1)/3 < 6 in the combination.
     let h = 1e-3;
-    let hfd2 = fd_hess_values(|z| f.eval(z), x, h);
-    let rounding = 1e-15 * (1.0 + value.abs()) / (h * h);
+    let coarse = fd_hess_values(|z| f.eval(z), x, h);
+    let fine = fd_hess_values(|z| f.eval(z), x, h / 2.0);
+    let mut hfd2 = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            hfd2[i][j] = (4.0 * fine[i][j] - coarse[i][j]) / 3.0;
+        }
+    }
+    let rounding = 6.0 * 1e-15 * (1.0 + value.abs()) / (h * h);
     for i in 0..3 {
         for j in 0..3 {
             let (a, b) = (h2[i][j], hfd2[i][j]);
@@ -62,11 +84,24 @@ macro_rules! unary_case {
         struct $ty {
             c: f64,
         }
-        impl TestFn<3> for $ty {
-            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
+        impl $ty {
+            /// The two terms `p·(x₁ + 2)` and `x₂·p²` of `F`.
+            fn terms<S: Scalar>(&self, x: &[S; 3]) -> (S, S) {
                 let $u = (x[0] + x[1] * 0.5 - x[2] * 0.3) * 0.1 + self.c;
                 let p: S = $body;
-                p * (x[1] + 2.0) + x[2] * p * p
+                (p * (x[1] + 2.0), x[2] * p * p)
+            }
+        }
+        impl TestFn<3> for $ty {
+            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
+                let (a, b) = self.terms(x);
+                a + b
+            }
+        }
+        impl Magnitude for $ty {
+            fn magnitude(&self, x: &[f64; 3]) -> f64 {
+                let (a, b) = self.terms(x);
+                a.abs() + b.abs()
             }
         }
         proptest! {
@@ -124,12 +159,25 @@ macro_rules! binary_case {
             ca: f64,
             cb: f64,
         }
-        impl TestFn<3> for $ty {
-            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
+        impl $ty {
+            /// The two terms `p·(x₁ + 2)` and `x₂·p²` of `F`.
+            fn terms<S: Scalar>(&self, x: &[S; 3]) -> (S, S) {
                 let $a = (x[0] + x[1] * 0.5 - x[2] * 0.3) * 0.1 + self.ca;
                 let $b = (x[1] - x[0] + x[2] * 0.2) * 0.1 + self.cb;
                 let p: S = $body;
-                p * (x[1] + 2.0) + x[2] * p * p
+                (p * (x[1] + 2.0), x[2] * p * p)
+            }
+        }
+        impl TestFn<3> for $ty {
+            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
+                let (a, b) = self.terms(x);
+                a + b
+            }
+        }
+        impl Magnitude for $ty {
+            fn magnitude(&self, x: &[f64; 3]) -> f64 {
+                let (a, b) = self.terms(x);
+                a.abs() + b.abs()
             }
         }
         proptest! {
@@ -146,7 +194,11 @@ binary_case!(mul, MulCase, a, b => a * b, -3.0, 3.0, -3.0, 3.0);
 binary_case!(div, DivCase, a, b => a / b, -3.0, 3.0, 0.5, 3.0);
 binary_case!(add_sub, AddSub, a, b => (a + b) * (a - b), -3.0, 3.0, -3.0, 3.0);
 binary_case!(atan2_right, Atan2Right, a, b => a.atan2(b), -2.0, 2.0, 0.5, 2.0);
-binary_case!(atan2_left, Atan2Left, a, b => a.atan2(b), -2.0, 2.0, -2.0, -0.5);
+// atan2 jumps by 2π across its branch cut (a = 0, b < 0), where it has no
+// derivative: the left half-plane is tested above and below the cut, with `a`
+// kept farther from 0 than the affine perturbation (|Δa| ≤ 0.18) reaches.
+binary_case!(atan2_left_upper, Atan2LeftUpper, a, b => a.atan2(b), 0.3, 2.0, -2.0, -0.5);
+binary_case!(atan2_left_lower, Atan2LeftLower, a, b => a.atan2(b), -2.0, -0.3, -2.0, -0.5);
 binary_case!(atan2_vertical, Atan2Vertical, a, b => a.atan2(b), 0.5, 2.0, -0.3, 0.3);
 binary_case!(pow, Pow, a, b => a.pow(b), 0.5, 3.0, -2.0, 2.0);
 binary_case!(hypot, Hypot, a, b => a.hypot(b), 0.5, 2.0, -2.0, 2.0);
