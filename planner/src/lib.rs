@@ -13,4 +13,6 @@ pub mod guess;
 pub mod nlp;
 pub mod output;
 pub mod plan;
+pub mod receding;
+pub mod session;
 pub mod warm_start;

@@ -307,6 +307,17 @@ pub struct Plan {
     pub x: Vec<f64>,
     /// The final row multipliers of the NLP.
     pub lambda: Vec<f64>,
+    /// The final lower-bound multipliers of the NLP's variables.
+    pub z_l: Vec<f64>,
+    /// The final upper-bound multipliers of the NLP's variables.
+    pub z_u: Vec<f64>,
+    /// The collision blocks inside steps of the final NLP (continuous safety).
+    pub interior: Vec<InteriorSample>,
+    /// The hull rows of the final NLP (continuous safety).
+    pub hull: Vec<HullRow>,
+    /// Where the variables and rows of the final NLP live (to read `x`, `lambda`,
+    /// `z_l` and `z_u`).
+    pub layout: crate::nlp::Layout,
     /// The solver's per-iteration records (for the convergence plot), when the
     /// solver settings keep them (the default settings do).
     pub history: Option<Vec<polyfly_solver::IterationRecord>>,
@@ -333,7 +344,7 @@ pub enum PlanError {
 }
 
 /// The scene with the overrides of `opts` applied.
-fn effective_scene(scene: &Scene, opts: &PlanOptions) -> Result<Scene, PlanError> {
+pub(crate) fn effective_scene(scene: &Scene, opts: &PlanOptions) -> Result<Scene, PlanError> {
     let mut s = scene.clone();
     if let Some(w) = opts.time_weight {
         if !(w.is_finite() && w >= 0.0) {
@@ -394,6 +405,7 @@ pub fn nlp_data(
     NlpData {
         knots: p.knots,
         start: scene.start,
+        start_motion: scene.start_motion,
         goal: scene.goal.position,
         goal_tolerance: scene.goal.tolerance,
         position_min: scene.limits.position_min,
@@ -453,6 +465,14 @@ pub struct PreparedNlp {
     pub warm_start: Option<WarmStartReport>,
     /// Wall time of the guess, s.
     pub guess_time_s: f64,
+    /// Collision blocks inside steps the NLP already has (empty for a plan from
+    /// scratch; a re-plan carries the previous plan's over).
+    pub interior: Vec<InteriorSample>,
+    /// Hull rows the NLP already has (as `interior`).
+    pub hull: Vec<HullRow>,
+    /// The starting point is a previous primal–dual solution (its multipliers
+    /// set): the first solve uses these warm-start measures (`None`: a cold start).
+    pub resume: Option<crate::session::WarmSettings>,
 }
 
 /// Builds the initial guess, the NLP and its starting point (warm-started duals
@@ -477,6 +497,10 @@ pub fn prepare_nlp(scene: &Scene, opts: &PlanOptions) -> Result<PreparedNlp, Pla
             s[..3].copy_from_slice(&guess.positions[k]);
             s[3..6].copy_from_slice(&guess.velocities[k]);
             s[6..].copy_from_slice(&guess.accelerations[k]);
+            if k == 0 {
+                // The guess starts at rest; a re-plan in flight starts moving.
+                s = scene.start_state();
+            }
             s
         })
         .collect();
@@ -493,6 +517,9 @@ pub fn prepare_nlp(scene: &Scene, opts: &PlanOptions) -> Result<PreparedNlp, Pla
         nlp,
         warm_start,
         guess_time_s,
+        interior: Vec::new(),
+        hull: Vec::new(),
+        resume: None,
     })
 }
 
@@ -538,6 +565,9 @@ pub fn solve_prepared_with<E>(
         nlp,
         warm_start,
         guess_time_s,
+        interior,
+        hull,
+        resume,
     } = prepared;
     let mut warm_start_time_s = warm_start.as_ref().map_or(0.0, |w| w.time_s);
     let data = nlp.data().clone();
@@ -548,16 +578,22 @@ pub fn solve_prepared_with<E>(
         .clone()
         .unwrap_or_else(|| opts.default_solver_settings());
     let continuous = scene.planner.safety == Safety::Continuous;
+    let mut first_settings = settings.clone();
+    if let Some(warm) = &resume {
+        warm_resolve_settings(&mut first_settings, warm);
+    }
     let ts = Instant::now();
-    let mut result = solve(nlp, settings.clone())?;
+    let mut result = solve(nlp, first_settings)?;
     let mut iterations = result.iterations;
     let mut eval_time = result.stats.function_eval_time;
     let mut linear_algebra = LinearAlgebraTally::default();
     linear_algebra.add(&result);
     let mut rounds = 1;
-    let mut interior: Vec<InteriorSample> = Vec::new();
-    let mut hot = std::collections::BTreeSet::new();
-    let mut hull: Vec<HullRow> = Vec::new();
+    let mut interior = interior;
+    // The pairs already sampled inside steps stay watched.
+    let mut hot: std::collections::BTreeSet<(usize, usize)> =
+        interior.iter().map(|s| (s.part, s.obstacle)).collect();
+    let mut hull = hull;
     let mut solve_time_s = ts.elapsed().as_secs_f64();
     let report = |traj: &Trajectory, refine_to: f64, list_below: f64| {
         clearance_report_with(
@@ -661,7 +697,7 @@ pub fn solve_prepared_with<E>(
         dims = polyfly_solver::NlpProblem::dims(&next);
         let ts = Instant::now();
         let mut resolve_settings = settings.clone();
-        warm_resolve_settings(&mut resolve_settings);
+        warm_resolve_settings(&mut resolve_settings, &Default::default());
         result = solve(next, resolve_settings)?;
         solve_time_s += ts.elapsed().as_secs_f64();
         iterations += result.iterations;
@@ -724,6 +760,11 @@ pub fn solve_prepared_with<E>(
         guess_positions: guess.positions.clone(),
         x,
         lambda: result.lambda,
+        z_l: result.z_l,
+        z_u: result.z_u,
+        interior,
+        hull,
+        layout,
         history: result.history,
     })
 }
@@ -777,6 +818,62 @@ fn add_interior_samples(
     }
 }
 
+/// The collision blocks inside steps that a warm start from `states` (N+1 knot
+/// states), `jerks` and `dts` needs beyond those carried over from the previous
+/// plan: the rule of a constraint-generation round ([`add_interior_samples`])
+/// applied to the starting point for the (part, obstacle) pairs that cut it; and
+/// the (step, NLP part, obstacle) triples that come within [`SCREEN_BAND`] of the
+/// margin there (where carried samples still matter).
+pub(crate) fn samples_at_start(
+    scene: &Scene,
+    data: &NlpData,
+    states: &[[f64; 9]],
+    jerks: &[[f64; 3]],
+    dts: &[f64],
+    clearance_samples: usize,
+) -> (Vec<InteriorSample>, Vec<(usize, usize, usize)>) {
+    let pick =
+        |j: usize| -> Vec<[f64; 3]> { states.iter().map(|x| [x[j], x[j + 1], x[j + 2]]).collect() };
+    let traj = Trajectory {
+        positions: pick(0),
+        velocities: pick(3),
+        accelerations: pick(6),
+        jerks: jerks.to_vec(),
+        dts: dts.to_vec(),
+    };
+    let screen = clearance_report_with(
+        scene,
+        &traj.positions,
+        &traj.velocities,
+        &traj.accelerations,
+        &traj.jerks,
+        &traj.dts,
+        clearance_samples,
+        f64::NEG_INFINITY,
+        data.margin + SCREEN_BAND,
+    );
+    let floor = data.margin - CONTINUOUS_TOLERANCE;
+    let cuts: Vec<StepDip> = screen
+        .dips
+        .iter()
+        .filter(|d| d.distance_m < floor)
+        .copied()
+        .collect();
+    // Only the pairs that cut the starting point: the stretches the previous plan
+    // watched keep its samples (the caller carries them over).
+    let hot: std::collections::BTreeSet<(usize, usize)> =
+        cuts.iter().map(|d| (d.part, d.obstacle)).collect();
+    let mut interior = Vec::new();
+    let travel = traj.step_travel(scene);
+    add_interior_samples(&mut interior, &screen.dips, &cuts, &hot, &travel, data);
+    let near = screen
+        .dips
+        .iter()
+        .map(|d| (d.step, d.part.min(data.parts.len() - 1), d.obstacle))
+        .collect();
+    (interior, near)
+}
+
 /// Factorizations and linear-algebra time summed over the solves of a plan.
 #[derive(Default)]
 struct LinearAlgebraTally {
@@ -811,14 +908,14 @@ pub const RESOLVE_PUSH: f64 = 1e-3;
 /// active distance row by a centimetre), and μ starts at [`RESOLVE_MU_INIT`].
 /// Measured on ceiling_wall: the second and third solves took 365 and 239
 /// iterations with the cold rule, 37 and 29 with this one.
-fn warm_resolve_settings(s: &mut Settings) {
-    s.mu_init = RESOLVE_MU_INIT;
+fn warm_resolve_settings(s: &mut Settings, warm: &crate::session::WarmSettings) {
+    s.mu_init = warm.mu_init;
     s.warm_start_init_point = true;
-    s.warm_start_bound_push = RESOLVE_PUSH;
-    s.warm_start_bound_frac = RESOLVE_PUSH;
-    s.warm_start_slack_bound_push = RESOLVE_PUSH;
-    s.warm_start_slack_bound_frac = RESOLVE_PUSH;
-    s.warm_start_mult_bound_push = RESOLVE_PUSH;
+    s.warm_start_bound_push = warm.bound_push;
+    s.warm_start_bound_frac = warm.bound_push.min(0.5);
+    s.warm_start_slack_bound_push = warm.bound_push;
+    s.warm_start_slack_bound_frac = warm.bound_push.min(0.5);
+    s.warm_start_mult_bound_push = warm.bound_push;
 }
 
 /// Whether two blocks are the same (time, obstacle, part).
@@ -995,8 +1092,8 @@ impl Trajectory {
         for j in 0..3 {
             start = start
                 .max((self.positions[0][j] - d.start[j]).abs())
-                .max(self.velocities[0][j].abs())
-                .max(self.accelerations[0][j].abs());
+                .max((self.velocities[0][j] - d.start_motion[j]).abs())
+                .max((self.accelerations[0][j] - d.start_motion[3 + j]).abs());
         }
         let last = n;
         let mut goal: f64 = 0.0;

@@ -20,6 +20,8 @@ mod bench;
 mod check;
 mod plan;
 mod render;
+mod replan;
+mod replan_plot;
 mod simulate;
 mod simulate_plots;
 
@@ -56,6 +58,9 @@ enum Command {
     /// Fly a saved trajectory.json in closed loop on the full quadrotor–cable–payload
     /// model and report the tracking (or one JSON object with --json).
     Simulate(SimulateArgs),
+    /// A seeded receding-horizon run: plan, then re-plan warm after each event (the
+    /// robot advanced, one obstacle and the goal moved), and cold for comparison.
+    Replan(ReplanArgs),
 }
 
 /// The planner's robot model of a `--model` value.
@@ -319,6 +324,52 @@ struct SimulateArgs {
 }
 
 #[derive(Debug, clap::Args)]
+struct ReplanArgs {
+    /// Scene file (TOML, or JSON with the same keys).
+    scene: PathBuf,
+    /// Number of events after the first plan.
+    #[arg(long, value_name = "K", default_value_t = 10)]
+    events: usize,
+    /// Seed of the events (advance, obstacle and goal moves).
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    seed: u64,
+    /// One JSON object per event, then a summary line, instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Draw the successive plans in one top view (replan_top.svg) into DIR.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Robot model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Polyfly)]
+    model: ModelArg,
+    /// Iteration limit of every solve.
+    #[arg(long, value_name = "K", default_value_t = 1000)]
+    max_iter: usize,
+    /// Skip the cold plan of every event (no comparison).
+    #[arg(long)]
+    no_cold: bool,
+    /// Largest horizontal move of the one obstacle moved per event, m.
+    #[arg(long, value_name = "M", default_value_t = 0.05)]
+    obstacle_move: f64,
+    /// Largest horizontal move of the goal per event, m.
+    #[arg(long, value_name = "M", default_value_t = 0.10)]
+    goal_move: f64,
+    /// Shortest and longest flight between two events, s.
+    #[arg(long, value_name = "MIN,MAX", default_value = "0.1,0.3")]
+    advance: String,
+    /// Where the margin must hold (default: the scene's).
+    #[arg(long, value_enum, value_name = "WHERE")]
+    safety: Option<SafetyArg>,
+    /// First barrier parameter of the warm re-plans.
+    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_MU_INIT)]
+    warm_mu: f64,
+    /// How far the warm start pushes the shifted point and multipliers from their
+    /// bounds (absolute and relative).
+    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_PUSH)]
+    warm_push: f64,
+}
+
+#[derive(Debug, clap::Args)]
 struct CheckArgs {
     /// Scene files.
     #[arg(required = true)]
@@ -346,6 +397,7 @@ where
         Command::Render(args) => render::run(&args),
         Command::Bench(args) => bench::run(&args),
         Command::Simulate(args) => simulate::run(&args),
+        Command::Replan(args) => replan::run(&args),
     };
     let _ = std::io::stdout().flush();
     code

@@ -21,7 +21,7 @@ pub(super) const PLOT_FILES: [&str; 5] = [
 /// One sample in this many is drawn (every 5 ms at 1 kHz), and the last.
 const PLOT_EVERY: usize = 5;
 
-type Series = (String, RGBColor, bool, Vec<(f64, f64)>);
+pub(super) type Series = (String, RGBColor, bool, Vec<(f64, f64)>);
 
 fn err<E: std::fmt::Display>(what: &'static str) -> impl Fn(E) -> String {
     move |e| format!("plot {what}: {e}")
@@ -244,7 +244,7 @@ where
 }
 
 /// A view of the obstacles and paths with equal scales on both axes.
-fn view(
+pub(super) fn view(
     title: &str,
     labels: (&str, &str),
     hulls: &[Vec<(f64, f64)>],

@@ -58,8 +58,11 @@ impl Default for ActivationRule {
 pub struct NlpData {
     /// Number of steps `N` (knots 0..=N).
     pub knots: usize,
-    /// Payload start position (at rest), metres.
+    /// Payload start position, metres.
     pub start: [f64; 3],
+    /// Payload velocity (m/s) and acceleration (m/s²) at the start: zero for a
+    /// plan from rest, the measured state for a re-plan in flight.
+    pub start_motion: [f64; 6],
     /// Payload goal position (at rest), metres.
     pub goal: [f64; 3],
     /// Per-component terminal tolerance `|X_N − goal| ≤ tol`; 0 makes the terminal state an equality.

@@ -60,7 +60,7 @@ pub struct CollisionBlock {
 pub enum RowKind {
     /// `X[j,0] = start_j` (9 rows; the redundant `a_xy,0` duplicates are not added).
     Start(usize),
-    /// `U[j,0] = 0`.
+    /// `U[j,0] = 0` (only for a start at rest, [`NlpData::start_motion`] = 0).
     JerkFirst(usize),
     /// `U[j,N−1] = 0`.
     JerkLast(usize),
@@ -142,7 +142,11 @@ impl Layout {
             next += 13;
             if k == 0 {
                 rows.extend((0..9).map(RowKind::Start));
-                rows.extend((0..3).map(RowKind::JerkFirst));
+                // A start from rest starts with zero jerk (the authors' rows); a
+                // re-plan in flight keeps whatever jerk the plan needs.
+                if data.start_motion.iter().all(|&c| c == 0.0) {
+                    rows.extend((0..3).map(RowKind::JerkFirst));
+                }
             }
             if k == n_knots - 1 && n_knots > 1 {
                 rows.extend((0..3).map(RowKind::JerkLast));

@@ -692,7 +692,14 @@ impl NlpProblem for PlanningNlp {
         let mut step = [0.0; 9];
         for (r, kind) in l.rows.iter().enumerate() {
             match *kind {
-                RowKind::Start(j) => g[r] = x[l.x(0, j)] - if j < 3 { d.start[j] } else { 0.0 },
+                RowKind::Start(j) => {
+                    g[r] = x[l.x(0, j)]
+                        - if j < 3 {
+                            d.start[j]
+                        } else {
+                            d.start_motion[j - 3]
+                        }
+                }
                 RowKind::JerkFirst(j) => g[r] = x[l.u(0, j)],
                 RowKind::JerkLast(j) => g[r] = x[l.u(n - 1, j)],
                 RowKind::DtChange(k) => {

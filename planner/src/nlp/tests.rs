@@ -27,6 +27,7 @@ fn small_data(tol: f64, form: DtChangeForm) -> NlpData {
     NlpData {
         knots: n,
         start: [0.0, 0.0, 0.0],
+        start_motion: [0.0; 6],
         goal: [2.0, 0.0, 0.0],
         goal_tolerance: tol,
         position_min: [-1.0, -2.0, 0.0],

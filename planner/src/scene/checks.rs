@@ -92,3 +92,27 @@ pub(crate) fn check_geometry(scene: &Scene, checker: &Checker<'_>) -> Result<(),
 fn distance(a: &Polytope, b: &Polytope) -> Result<f64, GeometryError> {
     Ok(polytope_distance(a, b)?.distance.max(0.0))
 }
+
+/// The first robot part that, at rest with the payload centre at `p` (cable
+/// vertical), is closer than the scene's margin to an obstacle: `(part, obstacle
+/// name, distance m)`; `None` when every part keeps the margin. An obstacle that is
+/// not a valid polytope, or a distance that cannot be computed, counts as a
+/// collision at distance 0 (the caller validates obstacles first).
+pub fn rest_collision(scene: &Scene, p: Vec3) -> Option<(&'static str, String, f64)> {
+    let margin = scene.planner.margin;
+    for (part, center, half) in rest_parts(scene, p) {
+        let Ok(part_poly) = OrientedBox::axis_aligned(center, half).map(|b| b.to_polytope()) else {
+            return Some((part, String::new(), 0.0));
+        };
+        for o in &scene.obstacles {
+            let d = o
+                .polytope()
+                .and_then(|poly| distance(&part_poly, &poly))
+                .unwrap_or(0.0);
+            if d < margin - 1e-9 {
+                return Some((part, o.name.clone(), d));
+            }
+        }
+    }
+    None
+}

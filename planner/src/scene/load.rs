@@ -152,6 +152,7 @@ impl Checker<'_> {
             name,
             description,
             start,
+            start_motion: [0.0; 6],
             goal,
             limits,
             robot,

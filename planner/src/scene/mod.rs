@@ -15,6 +15,7 @@ mod locate;
 mod raw;
 mod size;
 
+pub use checks::rest_collision;
 pub use error::{RestCollision, SceneError};
 pub use load::{load_scene, parse_scene};
 pub use locate::SceneSource;
@@ -36,8 +37,12 @@ pub struct Scene {
     pub name: String,
     /// Free text (`description`, default empty).
     pub description: String,
-    /// Payload centre at the start, m; the payload is at rest (v = a = 0, jerk 0).
+    /// Payload centre at the start, m.
     pub start: Vec3,
+    /// Payload velocity (m/s, 0..3) and acceleration (m/s², 3..6) at the start.
+    /// A scene file always starts at rest (zeros); a re-plan in flight
+    /// ([`crate::session::Planner::replan`]) starts from the measured state.
+    pub start_motion: [f64; 6],
     /// Goal of the payload.
     pub goal: Goal,
     /// Box bounds on the payload state.
@@ -330,9 +335,12 @@ impl Obstacle {
 }
 
 impl Scene {
-    /// The payload rest state `(p, v = 0, a = 0)` at the start, as 9 numbers.
+    /// The payload state `(p, v, a)` at the start, as 9 numbers (at rest for a
+    /// scene file).
     pub fn start_state(&self) -> [f64; 9] {
-        rest_state(self.start)
+        let mut x = rest_state(self.start);
+        x[3..].copy_from_slice(&self.start_motion);
+        x
     }
 
     /// The payload rest state `(p, v = 0, a = 0)` at the goal, as 9 numbers.
