@@ -72,6 +72,15 @@ pub struct GuessOptions {
     pub velocity_init: Option<VelocityInit>,
     /// Override of the scene's `knots` (N).
     pub knots: Option<usize>,
+    /// Which A* corridor the guess follows: 0 = the A* path (the default guess),
+    /// k ≥ 1 = the k-th alternative corridor of [`astar_corridor_path`] (A* re-run
+    /// with the cells near the corridors 0…k−1 made expensive, so that it goes round
+    /// obstacles on another side where the detour is not too long). Ignored by the
+    /// waypoints method.
+    pub corridor: usize,
+    /// Override of the scene's constant initial step `planner.guess.initial_dt`, s
+    /// (the guess of the flight time is N × this). Must be finite and > 0.
+    pub initial_dt: Option<f64>,
 }
 
 /// Why no initial guess could be built.
@@ -92,6 +101,9 @@ pub enum GuessError {
     /// Fewer than 2 knots asked for.
     #[error("the initial guess needs N >= 2 intervals, got {0}")]
     TooFewKnots(usize),
+    /// An initial step override that is not a finite number > 0.
+    #[error("the initial step of the guess must be a finite number > 0 s, got {0}")]
+    InvalidInitialDt(f64),
 }
 
 /// Builds the initial guess of `scene` with N = `options.knots` (default the scene's).
@@ -100,8 +112,12 @@ pub fn initial_guess(scene: &Scene, options: &GuessOptions) -> Result<InitialGue
     if n < 2 {
         return Err(GuessError::TooFewKnots(n));
     }
+    let dt0 = options.initial_dt.unwrap_or(scene.guess.initial_dt);
+    if !(dt0.is_finite() && dt0 > 0.0) {
+        return Err(GuessError::InvalidInitialDt(dt0));
+    }
     let path = match scene.guess.method {
-        GuessMethod::AStar => astar_path(scene)?,
+        GuessMethod::AStar => astar_corridor_path(scene, options.corridor)?,
         GuessMethod::Waypoints => scene.guess.waypoints.clone(),
     };
     // A degenerate path (start and goal in one or adjacent cells): go straight.
@@ -122,7 +138,6 @@ pub fn initial_guess(scene: &Scene, options: &GuessOptions) -> Result<InitialGue
         );
     }
     let velocity_init = options.velocity_init.unwrap_or(scene.guess.velocity_init);
-    let dt0 = scene.guess.initial_dt;
     let velocities = match velocity_init {
         VelocityInit::Code => finite_difference_velocities(&positions, NOMINAL_DT),
         VelocityInit::Paper => finite_difference_velocities(&positions, dt0),
@@ -468,15 +483,44 @@ pub const HEURISTIC_WEIGHT: f64 = 1.5;
 /// The A* path of the scene: grid cell positions from the start cell to the cell
 /// before the goal cell, at z = start z.
 pub fn astar_path(scene: &Scene) -> Result<Vec<Vec3>, GuessError> {
+    astar_corridor_path(scene, 0)
+}
+
+/// Radius (in grid cells) of the band around a corridor whose cells the next
+/// alternative corridor pays extra for.
+pub const CORRIDOR_BAND_CELLS: f64 = 3.0;
+
+/// Extra cost factor of a move into a cell of the band of a previous corridor: the
+/// move costs `1 + CORRIDOR_PENALTY` times its length per band it enters.
+pub const CORRIDOR_PENALTY: f64 = 2.0;
+
+/// The `corridor`-th A* path of the scene (0 = [`astar_path`]'s). Corridor k ≥ 1 is
+/// the A* path on the same grid after the cells within [`CORRIDOR_BAND_CELLS`] of
+/// each of the corridors 0…k−1 were made expensive (a move into such a cell costs
+/// `1 + CORRIDOR_PENALTY` times more per band): the path goes round the obstacles
+/// on another side, or through another gap, when that detour is cheaper than
+/// following the previous corridors; otherwise it stays close to them. The cells
+/// near the start and the goal, which every path must cross, are penalised alike,
+/// which does not change the choice.
+pub fn astar_corridor_path(scene: &Scene, corridor: usize) -> Result<Vec<Vec3>, GuessError> {
     let grid = Grid::new(scene);
-    let cells = astar_cells(&grid, grid.index([scene.start[0], scene.start[1]]), {
+    let start = grid.index([scene.start[0], scene.start[1]]);
+    let goal = {
         let g = scene.goal.position;
         grid.index([g[0], g[1]])
-    })
-    .ok_or(GuessError::NoPath {
+    };
+    let no_path = GuessError::NoPath {
         resolution: scene.guess.resolution,
         clearance: scene.guess.clearance,
-    })?;
+    };
+    let mut penalty = vec![0.0; grid.blocked.len()];
+    let mut cells =
+        astar_cells_penalised(&grid, start, goal, None).ok_or_else(|| no_path.clone())?;
+    for _ in 0..corridor {
+        penalise_band(&grid, &cells, &mut penalty);
+        cells = astar_cells_penalised(&grid, start, goal, Some(&penalty))
+            .ok_or_else(|| no_path.clone())?;
+    }
     let z = scene.start[2];
     let n = cells.len();
     // Drop the goal cell, as the authors' code does.
@@ -489,11 +533,53 @@ pub fn astar_path(scene: &Scene) -> Result<Vec<Vec3>, GuessError> {
         .collect())
 }
 
+/// Adds [`CORRIDOR_PENALTY`] once to every cell within [`CORRIDOR_BAND_CELLS`] of
+/// some cell of `cells`.
+fn penalise_band(grid: &Grid, cells: &[[usize; 2]], penalty: &mut [f64]) {
+    let [nx, ny] = grid.size;
+    let r = CORRIDOR_BAND_CELLS;
+    let reach = r.ceil() as i64;
+    let mut in_band = vec![false; penalty.len()];
+    for &[ci, cj] in cells {
+        for di in -reach..=reach {
+            for dj in -reach..=reach {
+                let (i, j) = (ci as i64 + di, cj as i64 + dj);
+                if i < 0 || j < 0 || i as usize >= nx || j as usize >= ny {
+                    continue;
+                }
+                if ((di * di + dj * dj) as f64).sqrt() <= r {
+                    in_band[i as usize * ny + j as usize] = true;
+                }
+            }
+        }
+    }
+    for (p, b) in penalty.iter_mut().zip(in_band) {
+        if b {
+            *p += CORRIDOR_PENALTY;
+        }
+    }
+}
+
 /// Weighted A* on the grid from `start` to `goal` (cell indices); the cells from the
 /// start to the goal, both included, or `None` when the goal is unreachable. The
 /// start cell is not checked for being free (as in the authors' code).
 pub fn astar_cells(grid: &Grid, start: [i64; 2], goal: [i64; 2]) -> Option<Vec<[usize; 2]>> {
+    astar_cells_penalised(grid, start, goal, None)
+}
+
+/// As [`astar_cells`], a move into cell `c` costing `1 + penalty[c]` times its
+/// length (`penalty` indexed as [`Grid::blocked`], entries ≥ 0; `None` = no
+/// penalty, the authors' costs).
+pub fn astar_cells_penalised(
+    grid: &Grid,
+    start: [i64; 2],
+    goal: [i64; 2],
+    penalty: Option<&[f64]>,
+) -> Option<Vec<[usize; 2]>> {
     let [nx, ny] = grid.size;
+    if penalty.is_some_and(|p| p.len() != nx * ny) {
+        return None;
+    }
     if start[0] < 0 || start[1] < 0 || start[0] as usize >= nx || start[1] as usize >= ny {
         return None;
     }
@@ -545,7 +631,10 @@ pub fn astar_cells(grid: &Grid, start: [i64; 2], goal: [i64; 2]) -> Option<Vec<[
             if closed[nid] {
                 continue;
             }
-            let ng = g + cost;
+            let ng = match penalty {
+                Some(p) => g + cost * (1.0 + p[nid]),
+                None => g + cost,
+            };
             if ng < best_g[nid] {
                 if order[nid] == u64::MAX {
                     order[nid] = next_order;

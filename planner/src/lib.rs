@@ -10,6 +10,7 @@ pub mod scene;
 pub mod bench;
 pub mod clearance;
 pub mod guess;
+pub mod multistart;
 pub mod nlp;
 pub mod output;
 pub mod plan;

@@ -52,6 +52,12 @@ pub struct PlanOptions {
     /// Overrides `planner.safety` (`--safety`): collision rows at the knots only,
     /// or the margin certified over the whole motion.
     pub safety: Option<Safety>,
+    /// The A* corridor of the initial guess (see [`GuessOptions::corridor`]; 0 = the
+    /// A* path, the default). Multi-start ([`crate::multistart`]) sets it.
+    pub guess_corridor: usize,
+    /// Override of the guess's constant initial step, s (see
+    /// [`GuessOptions::initial_dt`]; `None` = the scene's `planner.guess.initial_dt`).
+    pub guess_initial_dt: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -72,6 +78,8 @@ impl Default for PlanOptions {
             bound_last_knot: true,
             solver_settings: None,
             safety: None,
+            guess_corridor: 0,
+            guess_initial_dt: None,
         }
     }
 }
@@ -464,6 +472,8 @@ pub fn prepare_nlp(scene: &Scene, opts: &PlanOptions) -> Result<PreparedNlp, Pla
         &scene,
         &GuessOptions {
             seed: opts.seed,
+            corridor: opts.guess_corridor,
+            initial_dt: opts.guess_initial_dt,
             ..GuessOptions::default()
         },
     )?;

@@ -145,6 +145,11 @@ struct PlanArgs {
     /// NLP solver.
     #[arg(long, value_enum, default_value_t = SolverArg::Polyfly)]
     solver: SolverArg,
+    /// Solve from K initial guesses in parallel (the A* guess, alternative A*
+    /// corridors, seeded perturbations) and keep the best successful plan by
+    /// objective; 1 = the single plan.
+    #[arg(long, value_name = "K", default_value_t = 1)]
+    starts: usize,
     #[command(flatten)]
     guess: GuessArgs,
 }

@@ -2,6 +2,7 @@
 //! outputs of `--out`.
 
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
+use polyfly_planner::multistart::{plan_multistart, MultiStartPlan};
 use polyfly_planner::output::{write_outputs, PlanSummary};
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
 use polyfly_planner::scene::{check_problem_size, load_scene, Scene};
@@ -52,8 +53,16 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         },
         ..PlanOptions::default()
     };
-    let result = match plan_with(&scene, &opts, backend) {
-        Ok(p) => p,
+    let planned = if args.starts == 1 {
+        plan_with(&scene, &opts, backend).map(Planned::Single)
+    } else {
+        plan_multistart(&scene, &opts, args.starts)
+            .map(|m| Planned::Multi(Box::new(m)))
+            .map_err(BackendError::Plan)
+    };
+    let (result, multi) = match planned {
+        Ok(Planned::Single(p)) => (p, None),
+        Ok(Planned::Multi(m)) => (m.plan.clone(), Some(m)),
         Err(BackendError::Plan(e)) => {
             let file = args.scene.display();
             return match e {
@@ -98,15 +107,79 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         }
     }
     if args.json {
-        say!("{}", PlanSummary::of(&result).to_json_line());
+        match &multi {
+            None => say!("{}", PlanSummary::of(&result).to_json_line()),
+            Some(m) => say!("{}", multistart_json(&result, m)),
+        }
     } else {
         print_summary(&result, backend, outputs.as_ref(), &pictures);
+        if let Some(m) = &multi {
+            print_multistart(m);
+        }
     }
     if result.status.is_success() {
         EXIT_OK
     } else {
         EXIT_NOT_SOLVED
     }
+}
+
+/// The result of one plan or of a multi-start.
+enum Planned {
+    Single(Plan),
+    Multi(Box<MultiStartPlan>),
+}
+
+/// The `plan --json` object of a multi-start: the chosen plan's summary (its keys
+/// unchanged), then `starts`, `chosen_start`, `multistart_wall_time_s` and
+/// `start_outcomes`.
+fn multistart_json(plan: &Plan, m: &MultiStartPlan) -> String {
+    let summary = PlanSummary::of(plan);
+    let mut value = match serde_json::to_value(&summary) {
+        Ok(v) => v,
+        Err(e) => return format!("{{\"error\": \"{e}\"}}"),
+    };
+    if let Some(obj) = value.as_object_mut() {
+        obj.insert("starts".into(), m.outcomes.len().into());
+        obj.insert("chosen_start".into(), m.chosen.into());
+        obj.insert("multistart_wall_time_s".into(), m.wall_time_s.into());
+        obj.insert(
+            "start_outcomes".into(),
+            serde_json::to_value(&m.outcomes).unwrap_or(serde_json::Value::Null),
+        );
+    }
+    value.to_string()
+}
+
+/// The multi-start lines of the text summary: the chosen start and one line
+/// listing every start's outcome.
+fn print_multistart(m: &MultiStartPlan) {
+    let chosen = &m.outcomes[m.chosen.min(m.outcomes.len().saturating_sub(1))];
+    say!(
+        "  multi-start   {} starts in {:.3} s wall time; chosen start {} ({})",
+        m.outcomes.len(),
+        m.wall_time_s,
+        m.chosen,
+        chosen.guess
+    );
+    let cells: Vec<String> = m
+        .outcomes
+        .iter()
+        .map(|o| match (o.duration_s, o.objective, &o.error) {
+            (Some(t), Some(obj), _) => format!(
+                "#{} {}: {} T {:.4} s obj {:.6} it {}",
+                o.start,
+                o.guess,
+                o.status,
+                t,
+                obj,
+                o.iterations.unwrap_or(0)
+            ),
+            (_, _, Some(e)) => format!("#{} {}: error ({e})", o.start, o.guess),
+            _ => format!("#{} {}: {}", o.start, o.guess, o.status),
+        })
+        .collect();
+    say!("  starts        {}", cells.join(" | "));
 }
 
 /// A message when `--knots` makes the problem larger than the size limits of the
@@ -134,6 +207,15 @@ fn invalid_flag(args: &PlanArgs) -> Option<String> {
                 .map(|n| format!("--knots {n}: must be at least 2"))
         })
         .or_else(|| (args.max_iter == 0).then(|| "--max-iter 0: must be at least 1".to_string()))
+        .or_else(|| (args.starts == 0).then(|| "--starts 0: must be at least 1".to_string()))
+        .or_else(|| {
+            (args.starts > 1 && args.solver != super::SolverArg::Polyfly).then(|| {
+                format!(
+                    "--starts {} runs the starts in parallel with the polyfly solver only (not --solver ipopt)",
+                    args.starts
+                )
+            })
+        })
 }
 
 fn print_summary(

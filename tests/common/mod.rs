@@ -37,3 +37,29 @@ pub const SUMMARY_KEYS: [&str; 21] = [
     "evaluation_s",
     "linear_algebra_s",
 ];
+
+/// The keys `plan --json --starts K` (K > 1) adds to [`SUMMARY_KEYS`] (the chosen
+/// plan's summary keeps their meaning).
+#[allow(dead_code)]
+pub const MULTISTART_KEYS: [&str; 4] = [
+    "starts",
+    "chosen_start",
+    "multistart_wall_time_s",
+    "start_outcomes",
+];
+
+/// The keys of every object of `start_outcomes`.
+#[allow(dead_code)]
+pub const START_OUTCOME_KEYS: [&str; 11] = [
+    "start",
+    "guess",
+    "status",
+    "error",
+    "objective",
+    "duration_s",
+    "iterations",
+    "solver_time_s",
+    "total_time_s",
+    "collision_free",
+    "certified_clearance_m",
+];
