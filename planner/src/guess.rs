@@ -849,6 +849,63 @@ mod tests {
     }
 
     #[test]
+    fn alternative_corridors_are_valid_paths_and_corridor_0_is_astar() {
+        for name in ["maze_1", "maze_2", "maze_4", "maze_7"] {
+            let s = scene(name);
+            let first = astar_path(&s).unwrap();
+            assert_eq!(astar_corridor_path(&s, 0).unwrap(), first);
+            for c in 1..=3 {
+                let path = astar_corridor_path(&s, c).unwrap();
+                assert_eq!(path[0], s.start, "{name} corridor {c}");
+                let res = s.guess.resolution;
+                for w in path.windows(2) {
+                    let step = (w[1][0] - w[0][0]).abs().max((w[1][1] - w[0][1]).abs());
+                    assert!((step - res).abs() < 1e-9, "{name} corridor {c}: jump {w:?}");
+                }
+                for p in &path[1..] {
+                    for o in &s.obstacles {
+                        assert_outside_footprint(name, p, o);
+                    }
+                }
+            }
+        }
+        // maze_2 has another way round: corridor 1 leaves the band of corridor 0.
+        let s = scene("maze_2");
+        let (a, b) = (astar_path(&s).unwrap(), astar_corridor_path(&s, 1).unwrap());
+        let far = b.iter().any(|p| {
+            a.iter().all(|q| {
+                (p[0] - q[0]).hypot(p[1] - q[1]) > CORRIDOR_BAND_CELLS * s.guess.resolution
+            })
+        });
+        assert!(far, "corridor 1 stays in the band of corridor 0");
+    }
+
+    #[test]
+    fn initial_dt_override_and_its_validation() {
+        let s = scene("maze_7");
+        let g = initial_guess(
+            &s,
+            &GuessOptions {
+                initial_dt: Some(0.05),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert!(g.dt.iter().all(|&d| d == 0.05));
+        for bad in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+            let e = initial_guess(
+                &s,
+                &GuessOptions {
+                    initial_dt: Some(bad),
+                    ..Default::default()
+                },
+            )
+            .unwrap_err();
+            assert!(matches!(e, GuessError::InvalidInitialDt(_)), "{bad}");
+        }
+    }
+
+    #[test]
     fn unreachable_goal_is_an_error() {
         let text = r#"format = "polyfly-scene/1"
 [start]

@@ -54,15 +54,14 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         ..PlanOptions::default()
     };
     let planned = if args.starts == 1 {
-        plan_with(&scene, &opts, backend).map(Planned::Single)
+        plan_with(&scene, &opts, backend).map(|p| (p, None))
     } else {
         plan_multistart(&scene, &opts, args.starts)
-            .map(|m| Planned::Multi(Box::new(m)))
+            .map(|m| (m.plan.clone(), Some(m)))
             .map_err(BackendError::Plan)
     };
     let (result, multi) = match planned {
-        Ok(Planned::Single(p)) => (p, None),
-        Ok(Planned::Multi(m)) => (m.plan.clone(), Some(m)),
+        Ok(r) => r,
         Err(BackendError::Plan(e)) => {
             let file = args.scene.display();
             return match e {
@@ -122,12 +121,6 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     } else {
         EXIT_NOT_SOLVED
     }
-}
-
-/// The result of one plan or of a multi-start.
-enum Planned {
-    Single(Plan),
-    Multi(Box<MultiStartPlan>),
 }
 
 /// The `plan --json` object of a multi-start: the chosen plan's summary (its keys
