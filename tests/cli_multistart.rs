@@ -105,6 +105,14 @@ fn zero_starts_exits_4_naming_the_flag() {
 }
 
 #[test]
+fn too_many_starts_exits_4_naming_the_flag() {
+    let out = polyfly(&["plan", SCENE, "--starts", "100000000000"]);
+    assert_eq!(out.status.code(), Some(4));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--starts 100000000000"), "{err}");
+}
+
+#[test]
 fn starts_that_solve_nothing_exit_3_with_every_outcome() {
     // Three iterations solve nothing: start 0's plan is returned, exit 3.
     let (code, v, _) = json_of(&["plan", SCENE, "--starts", "2", "--max-iter", "3", "--json"]);

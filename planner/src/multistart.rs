@@ -39,6 +39,10 @@ use crate::scene::{GuessMethod, Scene};
 /// The most alternative A* corridors tried (starts 1…MAX_CORRIDORS when K allows).
 pub const MAX_CORRIDORS: usize = 3;
 
+/// The most starts [`plan_multistart`] accepts (each start holds a whole NLP and
+/// its plan in memory).
+pub const MAX_STARTS: usize = 256;
+
 /// The perturbed starts of odd rank begin from `initial_dt` × this (a guess of
 /// the flight time shorter than the scene's).
 pub const SHORT_DT_FACTOR: f64 = 0.7;
@@ -191,10 +195,11 @@ pub fn start_seed(base: Option<u64>, index: usize) -> u64 {
     SplitMix64::new(mixed).next_u64()
 }
 
-/// The guess kinds of K = `starts` starts of `scene` (see the module
-/// documentation): the default, the distinct alternative corridors, then
+/// The guess kinds of K = `starts` starts of `scene` (at most [`MAX_STARTS`]; see
+/// the module documentation): the default, the distinct alternative corridors, then
 /// perturbations. Deterministic in (scene, opts.seed, K).
 pub fn start_kinds(scene: &Scene, opts: &PlanOptions, starts: usize) -> Vec<GuessKind> {
+    let starts = starts.min(MAX_STARTS);
     let mut kinds = Vec::with_capacity(starts);
     if starts == 0 {
         return kinds;
@@ -236,8 +241,8 @@ pub fn start_kinds(scene: &Scene, opts: &PlanOptions, starts: usize) -> Vec<Gues
 
 /// Plans `scene` from `starts` initial guesses in parallel on the current rayon
 /// pool and returns the best successful plan by objective (see the module
-/// documentation). `starts` = 1 is [`plan`]; `starts` = 0 is an
-/// [`PlanError::InvalidOption`]. A start that cannot be set up or whose solve
+/// documentation). `starts` = 1 is [`plan`]; `starts` = 0 or more than
+/// [`MAX_STARTS`] is a [`PlanError::InvalidOption`]. A start that cannot be set up or whose solve
 /// fails is an outcome, not an error.
 pub fn plan_multistart(
     scene: &Scene,
@@ -263,6 +268,12 @@ where
         return Err(PlanError::InvalidOption {
             option: "starts",
             reason: "0: at least 1 start is needed".into(),
+        });
+    }
+    if starts > MAX_STARTS {
+        return Err(PlanError::InvalidOption {
+            option: "starts",
+            reason: format!("{starts}: at most {MAX_STARTS} starts"),
         });
     }
     let kinds = start_kinds(scene, opts, starts);
@@ -345,6 +356,8 @@ mod tests {
                 ..
             }
         ));
+        let e = plan_multistart(&s, &PlanOptions::default(), MAX_STARTS + 1).unwrap_err();
+        assert!(e.to_string().contains("starts"), "{e}");
     }
 
     #[test]

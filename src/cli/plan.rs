@@ -2,7 +2,7 @@
 //! outputs of `--out`.
 
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
-use polyfly_planner::multistart::{plan_multistart, MultiStartPlan};
+use polyfly_planner::multistart::{plan_multistart, MultiStartPlan, MAX_STARTS};
 use polyfly_planner::output::{write_outputs, PlanSummary};
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
 use polyfly_planner::scene::{check_problem_size, load_scene, Scene};
@@ -147,13 +147,13 @@ fn multistart_json(plan: &Plan, m: &MultiStartPlan) -> String {
 /// The multi-start lines of the text summary: the chosen start and one line
 /// listing every start's outcome.
 fn print_multistart(m: &MultiStartPlan) {
-    let chosen = &m.outcomes[m.chosen.min(m.outcomes.len().saturating_sub(1))];
+    let guess = m.outcomes.get(m.chosen).map_or("?", |o| o.guess.as_str());
     say!(
         "  multi-start   {} starts in {:.3} s wall time; chosen start {} ({})",
         m.outcomes.len(),
         m.wall_time_s,
         m.chosen,
-        chosen.guess
+        guess
     );
     let cells: Vec<String> = m
         .outcomes
@@ -201,6 +201,10 @@ fn invalid_flag(args: &PlanArgs) -> Option<String> {
         })
         .or_else(|| (args.max_iter == 0).then(|| "--max-iter 0: must be at least 1".to_string()))
         .or_else(|| (args.starts == 0).then(|| "--starts 0: must be at least 1".to_string()))
+        .or_else(|| {
+            (args.starts > MAX_STARTS)
+                .then(|| format!("--starts {}: at most {MAX_STARTS}", args.starts))
+        })
         .or_else(|| {
             (args.starts > 1 && args.solver != super::SolverArg::Polyfly).then(|| {
                 format!(
