@@ -1116,11 +1116,13 @@ impl Trajectory {
             .max(self.accelerations[last][0].abs())
             .max(self.accelerations[last][1].abs())
             .max(self.accelerations[last][2].abs() - d.goal_tolerance);
-        // U_0 = U_{N−1} = 0 are rows of the NLP: count them as bounds of width 0.
+        // U_{N−1} = 0 (and U_0 = 0 for a start at rest) are rows of the NLP:
+        // count them as bounds of width 0.
         for j in 0..3 {
-            bound = bound
-                .max(self.jerks[0][j].abs())
-                .max(self.jerks[n - 1][j].abs());
+            bound = bound.max(self.jerks[n - 1][j].abs());
+            if d.start_at_rest() {
+                bound = bound.max(self.jerks[0][j].abs());
+            }
         }
         FeasibilityReport {
             dynamics_defect: dyn_def,

@@ -30,6 +30,10 @@ use crate::scene::{Obstacle, Safety, Scene};
 use crate::warm_start::dual_warm_start_where;
 use polyfly_dynamics::zoh_step;
 
+/// How far (absolute, m, m/s, m/s²) a start state may leave the scene's
+/// limits: a state read off a plan carries the solver's round-off.
+pub const START_TOLERANCE: f64 = 1e-6;
+
 /// The robot's measured state, the start of a re-plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StartState {
@@ -267,7 +271,9 @@ impl Planner {
                 ("start.acceleration", start.acceleration, l.acceleration),
             ] {
                 for j in 0..3 {
-                    if !v[j].is_finite() || v[j].abs() > max[j] + 1e-9 {
+                    // A state read off a plan may leave its bound by the solver's
+                    // round-off (1e-8 measured): 1e-6 is allowed.
+                    if !v[j].is_finite() || v[j].abs() > max[j] + START_TOLERANCE {
                         return Err(SessionError::InvalidUpdate {
                             what: what.into(),
                             reason: format!(
@@ -852,7 +858,10 @@ impl BlockKey {
 fn check_position(scene: &Scene, what: &str, p: [f64; 3]) -> Result<(), SessionError> {
     let l = &scene.limits;
     for j in 0..3 {
-        if !p[j].is_finite() || p[j] < l.position_min[j] || p[j] > l.position_max[j] {
+        if !p[j].is_finite()
+            || p[j] < l.position_min[j] - START_TOLERANCE
+            || p[j] > l.position_max[j] + START_TOLERANCE
+        {
             return Err(SessionError::InvalidUpdate {
                 what: what.into(),
                 reason: format!(

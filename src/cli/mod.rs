@@ -354,23 +354,38 @@ struct ReplanArgs {
     #[arg(long)]
     no_cold: bool,
     /// Largest horizontal move of the one obstacle moved per event, m.
-    #[arg(long, value_name = "M", default_value_t = 0.05)]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.05,
+        allow_negative_numbers = true
+    )]
     obstacle_move: f64,
     /// Largest horizontal move of the goal per event, m.
-    #[arg(long, value_name = "M", default_value_t = 0.10)]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.10,
+        allow_negative_numbers = true
+    )]
     goal_move: f64,
     /// Shortest and longest flight between two events, s.
-    #[arg(long, value_name = "MIN,MAX", default_value = "0.1,0.3")]
+    #[arg(
+        long,
+        value_name = "MIN,MAX",
+        default_value = "0.1,0.3",
+        allow_hyphen_values = true
+    )]
     advance: String,
     /// Where the margin must hold (default: the scene's).
     #[arg(long, value_enum, value_name = "WHERE")]
     safety: Option<SafetyArg>,
     /// First barrier parameter of the warm re-plans.
-    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_MU_INIT)]
+    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_MU_INIT, allow_negative_numbers = true)]
     warm_mu: f64,
     /// How far the warm start pushes the shifted point and multipliers from their
     /// bounds (absolute and relative).
-    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_PUSH)]
+    #[arg(long, value_name = "X", default_value_t = polyfly_planner::plan::RESOLVE_PUSH, allow_negative_numbers = true)]
     warm_push: f64,
 }
 

@@ -111,3 +111,10 @@ pub struct NlpData {
     /// box by up to the goal tolerance; the independent audit checks every knot.
     pub bound_last_knot: bool,
 }
+
+impl NlpData {
+    /// Whether the payload starts at rest (the rows `U_0 = 0` are then added).
+    pub fn start_at_rest(&self) -> bool {
+        self.start_motion.iter().all(|&c| c == 0.0)
+    }
+}

@@ -144,7 +144,7 @@ impl Layout {
                 rows.extend((0..9).map(RowKind::Start));
                 // A start from rest starts with zero jerk (the authors' rows); a
                 // re-plan in flight keeps whatever jerk the plan needs.
-                if data.start_motion.iter().all(|&c| c == 0.0) {
+                if data.start_at_rest() {
                     rows.extend((0..3).map(RowKind::JerkFirst));
                 }
             }

@@ -588,8 +588,8 @@ impl NlpProblem for PlanningNlp {
                     x_u[l.x(k, 6 + j)] = d.acceleration_max[j];
                 }
             }
-            // U_0 and U_{N−1} are fixed by rows.
-            if k >= 1 && k + 1 < n {
+            // U_{N−1} is fixed by rows, and so is U_0 for a start at rest.
+            if (k >= 1 || !d.start_at_rest()) && k + 1 < n {
                 for j in 0..3 {
                     x_l[l.u(k, j)] = -d.jerk_max[j];
                     x_u[l.u(k, j)] = d.jerk_max[j];
