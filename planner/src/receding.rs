@@ -202,13 +202,16 @@ pub fn run_receding(
             start: Some(start),
             ..SceneUpdate::default()
         });
+        let r = session.replan(&update)?;
+        // The same inputs as the warm re-plan (start, obstacles, goal, and its
+        // number of steps), planned from scratch.
         let cold = if run.compare_cold {
-            let inputs = session.updated_scene(&update)?;
-            Some(plan(&inputs, options)?)
+            let mut cold_options = options.clone();
+            cold_options.knots = None;
+            Some(plan(session.scene(), &cold_options)?)
         } else {
             None
         };
-        let r = session.replan(&update)?;
         let p = &r.plan;
         let record = EventRecord {
             event,

@@ -30,6 +30,10 @@ use crate::scene::{Obstacle, Safety, Scene};
 use crate::warm_start::dual_warm_start_where;
 use polyfly_dynamics::zoh_step;
 
+/// A shrinking-horizon re-plan keeps at least this many steps; with fewer left
+/// the re-plan spreads the rest of the plan over the scene's knots.
+pub const MIN_TAIL_STEPS: usize = 8;
+
 /// How far (absolute, m, m/s, m/s²) a start state may leave the scene's
 /// limits: a state read off a plan carries the solver's round-off.
 pub const START_TOLERANCE: f64 = 1e-6;
@@ -90,6 +94,29 @@ impl SceneUpdate {
     }
 }
 
+/// The target `p̂` of the pull term `α_g Σ ‖p_k − p̂_k‖²` in a re-plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PullTarget {
+    /// The plan being flown's own targets at the same knots (with a shrinking
+    /// horizon the re-plan is then the remaining part of its NLP, and the
+    /// remaining part of its solution nearly optimal for it).
+    Previous,
+    /// A new A\* guess from the new start (the NLP a plan from scratch would pose).
+    AStar,
+}
+
+/// How a re-plan discretises the remaining flight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Horizon {
+    /// The remaining steps of the plan being flown (the one holding the new start
+    /// cut there): N shrinks as the robot flies; the scene's N again when fewer
+    /// than [`MIN_TAIL_STEPS`] would remain.
+    Shrinking,
+    /// Always the scene's N steps, the remaining flight spread over them (every
+    /// step shrunk by the same factor).
+    Fixed,
+}
+
 /// The interior-point measures of a warm re-plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WarmSettings {
@@ -98,10 +125,10 @@ pub struct WarmSettings {
     /// How far (absolute and relative) the shifted point, the slacks and the bound
     /// multipliers are pushed from their bounds (Ipopt's `warm_start_*_push|frac`).
     pub bound_push: f64,
-    /// The pull term of the cost draws the re-plan toward the previous plan
-    /// (shifted), not toward a new A\* guess (default off: a re-plan solves the
-    /// NLP a plan from scratch would).
-    pub pull_to_previous: bool,
+    /// What the pull term of the cost draws a re-plan toward.
+    pub pull: PullTarget,
+    /// How the remaining flight is discretised.
+    pub horizon: Horizon,
     /// Scale μ₀ and the push down with the largest row violation `v` of the
     /// shifted point: μ₀ = clamp(0.1·v, 1e-9, `mu_init`), push = clamp(μ₀, 1e-9,
     /// `bound_push`). A point that is still (nearly) optimal then stays where it
@@ -133,7 +160,8 @@ impl Default for WarmSettings {
         WarmSettings {
             mu_init: crate::plan::RESOLVE_MU_INIT,
             bound_push: crate::plan::RESOLVE_PUSH,
-            pull_to_previous: false,
+            pull: PullTarget::Previous,
+            horizon: Horizon::Shrinking,
             adaptive: true,
         }
     }
@@ -180,6 +208,8 @@ pub enum SessionError {
 #[derive(Clone, Debug)]
 pub struct Planner {
     scene: Scene,
+    /// The scene's N (after the options' override).
+    base_knots: usize,
     options: PlanOptions,
     warm: WarmSettings,
     current: Option<Plan>,
@@ -190,7 +220,12 @@ impl Planner {
     /// invalid option is an error now, not at the first plan).
     pub fn new(scene: &Scene, options: PlanOptions) -> Result<Self, SessionError> {
         let scene = effective_scene(scene, &options)?;
+        // The overrides now live in the session's scene (and its N changes with a
+        // shrinking horizon): the options must not reset them.
+        let mut options = options;
+        options.knots = None;
         Ok(Planner {
+            base_knots: scene.planner.knots,
             scene,
             options,
             warm: WarmSettings::default(),
@@ -354,7 +389,17 @@ impl Planner {
             None => 0.0,
         };
         let t0 = Instant::now();
-        let prepared = self.shifted_nlp(previous, &scene, elapsed)?;
+        let mut scene = scene;
+        let shift = match self.warm.horizon {
+            Horizon::Shrinking => Shift::tail(previous, &scene, elapsed),
+            Horizon::Fixed => None,
+        }
+        .unwrap_or_else(|| {
+            scene.planner.knots = self.base_knots;
+            Shift::spread(previous, &scene, elapsed)
+        });
+        scene.planner.knots = shift.dts.len();
+        let prepared = self.shifted_nlp(previous, &scene, shift)?;
         let warm = solve_prepared(prepared, &self.options, t0)?;
         let warm_total_time_s = t0.elapsed().as_secs_f64();
         let (warm_status, warm_iterations, warm_solve_time_s) =
@@ -379,16 +424,15 @@ impl Planner {
         })
     }
 
-    /// The NLP of `scene` started from `previous` shifted by `elapsed` seconds.
+    /// The NLP of `scene` started from `previous` shifted as `shift` says.
     fn shifted_nlp(
         &self,
         previous: &Plan,
         scene: &Scene,
-        elapsed: f64,
+        shift: Shift,
     ) -> Result<PreparedNlp, PlanError> {
         let opts = &self.options;
         let n = scene.planner.knots;
-        let shift = Shift::new(previous, scene, elapsed);
         let old_scene = &self.scene;
         let obstacle_map = match_obstacles(old_scene, scene);
         let hull = shift.hull(&previous.hull);
@@ -418,24 +462,34 @@ impl Planner {
         // near the plan being flown), or the A* guess from the new start (the NLP
         // of a plan from scratch).
         let tg = Instant::now();
-        let guess = if self.warm.pull_to_previous {
-            let positions: Vec<[f64; 3]> = states.iter().map(|x| [x[0], x[1], x[2]]).collect();
-            InitialGuess {
-                path: positions.clone(),
-                velocities: states.iter().map(|x| [x[3], x[4], x[5]]).collect(),
-                accelerations: states.iter().map(|x| [x[6], x[7], x[8]]).collect(),
-                jerks: shift.jerks.clone(),
-                dt: shift.dts.clone(),
-                positions,
+        let guess = match self.warm.pull {
+            PullTarget::Previous => {
+                let targets: Vec<[f64; 3]> = (0..=n)
+                    .map(|k| {
+                        if k == 0 {
+                            return scene.start;
+                        }
+                        let old = previous.guess_positions[shift.nearest_knot[k]];
+                        let w = (shift.old_time[k] - shift.old_time[0]) / total.max(1e-12);
+                        std::array::from_fn(|j| old[j] + w * goal_move[j])
+                    })
+                    .collect();
+                InitialGuess {
+                    path: targets.clone(),
+                    velocities: states.iter().map(|x| [x[3], x[4], x[5]]).collect(),
+                    accelerations: states.iter().map(|x| [x[6], x[7], x[8]]).collect(),
+                    jerks: shift.jerks.clone(),
+                    dt: shift.dts.clone(),
+                    positions: targets,
+                }
             }
-        } else {
-            initial_guess(
+            PullTarget::AStar => initial_guess(
                 scene,
                 &GuessOptions {
                     seed: opts.seed,
                     ..GuessOptions::default()
                 },
-            )?
+            )?,
         };
         let guess_time_s = tg.elapsed().as_secs_f64();
         let data = nlp_data(scene, opts.model, guess.positions.clone(), opts);
@@ -597,7 +651,9 @@ fn step_of(t_knots: &[f64], t: f64) -> usize {
 }
 
 impl Shift {
-    fn new(previous: &Plan, scene: &Scene, elapsed: f64) -> Shift {
+    /// The remaining part of the previous plan spread over the scene's N steps,
+    /// every step shrunk by the same factor (a fixed horizon).
+    fn spread(previous: &Plan, scene: &Scene, elapsed: f64) -> Shift {
         let n = scene.planner.knots;
         let p = &scene.planner;
         let old_n = previous.dt.len();
@@ -659,6 +715,53 @@ impl Shift {
             dts,
             nearest_knot,
         }
+    }
+
+    /// The remaining steps of the previous plan themselves (a shrinking horizon):
+    /// the step that holds `elapsed` starts at `elapsed` (merged with the next one,
+    /// at their mean jerk, when less than half of it or less than `dt_min` is
+    /// left), every later step is the old one. The knots after the first are the
+    /// old knots exactly; `None` when fewer than [`MIN_TAIL_STEPS`] would remain.
+    fn tail(previous: &Plan, scene: &Scene, elapsed: f64) -> Option<Shift> {
+        let old_n = previous.dt.len();
+        let t = &previous.t;
+        let elapsed = elapsed.clamp(0.0, previous.duration_s);
+        let j0 = step_of(t, elapsed);
+        let partial = t[j0 + 1] - elapsed;
+        // (dt_min less the solver's round-off: a step at its bound is not short.)
+        let short = partial < 0.5 * previous.dt[j0] || partial < scene.planner.dt_min - 1e-6;
+        let first_end = if short && j0 + 2 <= old_n {
+            j0 + 2
+        } else {
+            j0 + 1
+        };
+        let n = 1 + old_n - first_end;
+        if n < MIN_TAIL_STEPS {
+            return None;
+        }
+        let mut old_time = Vec::with_capacity(n + 1);
+        old_time.push(elapsed);
+        old_time.extend_from_slice(&t[first_end..=old_n]);
+        let states: Vec<[f64; 9]> = old_time.iter().map(|&x| state_of(previous, x)).collect();
+        let mut jerks = Vec::with_capacity(n);
+        let h = old_time[1] - old_time[0];
+        jerks.push(if first_end == j0 + 1 || h <= 0.0 {
+            previous.jerk[j0]
+        } else {
+            std::array::from_fn(|j| (states[1][6 + j] - states[0][6 + j]) / h)
+        });
+        jerks.extend_from_slice(&previous.jerk[first_end..old_n]);
+        let dts = (0..n).map(|k| old_time[k + 1] - old_time[k]).collect();
+        let mut nearest_knot = vec![j0];
+        nearest_knot.extend(first_end..=old_n);
+        Some(Shift {
+            old_t: previous.t.clone(),
+            old_time,
+            states,
+            jerks,
+            dts,
+            nearest_knot,
+        })
     }
 
     /// Where old-plan time `t` falls in the new steps: `(step, fraction)`, or

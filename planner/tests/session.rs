@@ -272,3 +272,44 @@ fn state_at_follows_the_plan() {
         .state_at(0.1)
         .is_none());
 }
+
+#[test]
+fn every_warm_variant_keeps_an_unchanged_plan() {
+    use polyfly_planner::session::{Horizon, PullTarget, WarmSettings};
+    let s = scene(SCENE);
+    for (horizon, pull) in [
+        (Horizon::Fixed, PullTarget::AStar),
+        (Horizon::Fixed, PullTarget::Previous),
+        (Horizon::Shrinking, PullTarget::AStar),
+        (Horizon::Shrinking, PullTarget::Previous),
+    ] {
+        let mut p = Planner::new(&s, PlanOptions::default())
+            .unwrap()
+            .with_warm_settings(WarmSettings {
+                horizon,
+                pull,
+                ..WarmSettings::default()
+            })
+            .unwrap();
+        let first = p.plan().unwrap().clone();
+        let r = p.replan(&SceneUpdate::default()).unwrap();
+        let what = format!("{horizon:?}, {pull:?}");
+        assert!(
+            r.warm_iterations <= 3,
+            "{what}: {} iterations",
+            r.warm_iterations
+        );
+        assert_eq!(r.plan.dt.len(), first.dt.len(), "{what}: steps");
+        assert_eq!(
+            r.plan.guess_positions, first.guess_positions,
+            "{what}: pull targets"
+        );
+        let gap = (r.plan.duration_s - first.duration_s).abs() / first.duration_s;
+        assert!(
+            gap <= 0.005,
+            "{what}: T {} vs {}",
+            r.plan.duration_s,
+            first.duration_s
+        );
+    }
+}

@@ -104,7 +104,8 @@ pub(super) fn run(args: &ReplanArgs) -> i32 {
                 }
                 return;
             };
-            all_success &= r.status == "solved" || r.status == "acceptable" || r.fallback;
+            // The plan in force (warm, or the cold fallback) must have solved.
+            all_success &= plan.status.is_success();
             if args.json {
                 say!("{}", serde_json::to_string(r).unwrap_or_default());
             } else {
