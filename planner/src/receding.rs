@@ -70,7 +70,7 @@ pub struct EventRecord {
     pub cold_solver_time_s: Option<f64>,
     /// Its flight time T, s.
     pub cold_duration_s: Option<f64>,
-    /// Flight time T of the plan now in force, s.
+    /// Flight time T of the re-plan (the plan in force if it solved), s.
     pub duration_s: f64,
     /// Smallest exact clearance over the continuous motion of the plan in force, m.
     pub min_clearance_continuous_m: f64,
@@ -151,7 +151,7 @@ pub fn run_receding(
     let mut session = Planner::new(scene, options.clone())?.with_warm_settings(run.warm)?;
     let first = session.plan()?.clone();
     on_plan(0, &first, None);
-    let mut rng = SplitMix64::new(run.seed ^ 0x5EED_0F_EE17);
+    let mut rng = SplitMix64::new(run.seed ^ 0x005E_ED0F_EE17);
     let mut records: Vec<EventRecord> = Vec::new();
     let mut stopped = None;
     for event in 1..=run.events {

@@ -170,7 +170,8 @@ impl Default for WarmSettings {
 /// The outcome of [`Planner::replan`].
 #[derive(Clone, Debug)]
 pub struct Replan {
-    /// The plan now in force (the warm one, or the cold one after a fallback).
+    /// The re-plan (the warm one, or the cold one after a fallback); it is the
+    /// plan in force if it solved.
     pub plan: Plan,
     /// Status of the warm solve.
     pub warm_status: PlanStatus,
@@ -362,7 +363,9 @@ impl Planner {
 
     /// Re-plans after `update`: warm from the plan in force (or from scratch when
     /// there is none), falling back to a cold plan when the warm solve fails. The
-    /// result becomes the plan in force. On an error the session is unchanged.
+    /// result becomes the plan in force if it solved (otherwise the last plan that
+    /// solved stays in force, and the result reports the failure). The scene takes
+    /// the update either way. On an error the session is unchanged.
     pub fn replan(&mut self, update: &SceneUpdate) -> Result<Replan, SessionError> {
         let scene = self.updated_scene(update)?;
         let Some(previous) = self.current.as_ref() else {
@@ -412,7 +415,12 @@ impl Planner {
             (plan(&scene, &self.options)?, true)
         };
         self.scene = scene;
-        self.current = Some(plan_now.clone());
+        // A plan that did not solve (warm and cold) is reported, not put in force:
+        // the robot keeps the last plan that solved, and the next re-plan starts
+        // from it.
+        if plan_now.status.is_success() {
+            self.current = Some(plan_now.clone());
+        }
         Ok(Replan {
             plan: plan_now,
             warm_status,
