@@ -300,7 +300,7 @@ impl Objective {
                         moving += gs[d][a] * sigma[d + 1][a];
                     }
                 }
-                grad_t[i] += w * (phi / k as f64 + scale * (j as f64 / k as f64) * moving);
+                grad_t[i] += w * phi / k as f64 + scale * (j as f64 / k as f64) * moving;
             }
         }
         let mut grad_q = vec![[0.0; 3]; m - 1];
