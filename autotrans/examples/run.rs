@@ -24,9 +24,10 @@ fn main() {
     };
     match plan_autotrans(&scene, &opts) {
         Ok((p, r)) => println!(
-            "{} {} verdict {} lbfgs {} it {} ev {} M {} T {:.3} path {:.3} certified {:.4} bounds {:.2e}/{:.2e} dev {:.1e} time {:.3} (esdf {:.3} opt {:.3} judge {:.3})",
+            "{} {} guess {} verdict {} lbfgs {} it {} ev {} M {} T {:.3} path {:.3} certified {:.4} bounds {:.2e}/{:.2e} dev {:.1e} time {:.3} (esdf {:.3} opt {:.3} judge {:.3})",
             p.scene,
             p.status,
+            r.guess,
             r.verdict.as_str(),
             r.lbfgs_status.as_str(),
             r.iterations,

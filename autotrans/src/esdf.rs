@@ -163,7 +163,7 @@ impl Esdf {
             for i in range(0) {
                 for j in range(1) {
                     for k in range(2) {
-                        if o.max_violation(centre(i, j, k)) <= 0.0 {
+                        if o.max_violation(centre(i, j, k)) <= 1e-9 {
                             occ[idx(i, j, k)] = true;
                         }
                     }
