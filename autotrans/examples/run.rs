@@ -22,8 +22,19 @@ fn main() {
             std::process::exit(4);
         }
     };
+    if let Ok(pt) = std::env::var("AT_PROBE") {
+        let v: Vec<f64> = pt.split(',').filter_map(|x| x.parse().ok()).collect();
+        let esdf = polyfly_autotrans::planner::scene_esdf(&scene, &opts).expect("esdf");
+        println!("esdf at {v:?}: {:?}", esdf.distance_gradient(&[v[0], v[1], v[2]]));
+    }
     match plan_autotrans(&scene, &opts) {
-        Ok((p, r)) => println!(
+        Ok((p, r)) => {
+            if std::env::var("AT_DEBUG").is_ok() {
+                for c in p.clearance.pairs.iter().filter(|c| c.certified_m < 0.0) {
+                    eprintln!("  {} vs {}: continuous {:.3} at t {:.3}", c.part, c.obstacle, c.continuous_m, c.time_s);
+                }
+            }
+            println!(
             "{} {} guess {} verdict {} lbfgs {} it {} ev {} M {} T {:.3} path {:.3} certified {:.4} bounds {:.2e}/{:.2e} dev {:.1e} time {:.3} (esdf {:.3} opt {:.3} judge {:.3})",
             p.scene,
             p.status,
@@ -43,10 +54,14 @@ fn main() {
             r.esdf_time_s,
             r.optimize_time_s,
             r.judge_time_s
-        ),
+        )
+        }
         Err(e) => {
             eprintln!("error: {e}");
             std::process::exit(1);
         }
     }
 }
+
+#[allow(dead_code)]
+fn probe() {}

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use polyfly_dynamics::{pose_map, zoh_step, GRAVITY};
 use polyfly_planner::clearance::clearance_report_with;
-use polyfly_planner::guess::astar_path;
+use polyfly_planner::guess::{initial_guess as initial_guess_of, GuessOptions};
 use polyfly_planner::nlp::{Layout, RobotModel};
 use polyfly_planner::plan::{quaternion_wxyz, FeasibilityReport, Plan, PlanStats, PlanStatus};
 use polyfly_planner::scene::Scene;
@@ -79,7 +79,7 @@ impl AutoTransOptions {
             quad_weight: 400.0,
             limit_fraction: 0.95,
             tilt_max: 60f64.to_radians(),
-            piece_length: 1.0,
+            piece_length: std::env::var("AT_PIECE").ok().and_then(|v| v.parse().ok()).unwrap_or(0.3),
             guess_speed_fraction: 0.5,
             lbfgs: LbfgsSettings::default(),
             knot_dt: 0.02,
@@ -319,6 +319,21 @@ impl Objective {
     }
 }
 
+/// Whether the speed, acceleration and jerk of `mc` stay within the limits of
+/// `params` at `k` samples per piece.
+fn within_limits(mc: &Minco, params: &CostParams, k: usize) -> bool {
+    let k = k.max(1);
+    (0..mc.pieces()).all(|i| {
+        let t = mc.durations()[i];
+        (0..=k).all(|j| {
+            let tj = t * j as f64 / k as f64;
+            norm(&mc.piece_derivative(i, 1, tj)) <= params.v_max
+                && norm(&mc.piece_derivative(i, 2, tj)) <= params.a_max
+                && norm(&mc.piece_derivative(i, 3, tj)) <= params.j_max
+        })
+    })
+}
+
 fn norm(a: &[f64; 3]) -> f64 {
     (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
 }
@@ -431,12 +446,16 @@ fn initial_guess(
     opts: &AutoTransOptions,
     v_max: f64,
 ) -> (Vec<[f64; 3]>, Vec<f64>, &'static str) {
-    let (mut path, kind) = match astar_path(scene) {
-        Ok(p) => (p, "astar"),
+    let (mut path, kind) = match initial_guess_of(scene, &GuessOptions::default()) {
+        Ok(g) => (g.positions, "astar"),
         Err(_) => (Vec::new(), "straight_line"),
     };
-    path.insert(0, scene.start);
-    path.push(scene.goal.position);
+    if path.first() != Some(&scene.start) {
+        path.insert(0, scene.start);
+    }
+    if path.last() != Some(&scene.goal.position) {
+        path.push(scene.goal.position);
+    }
     let mut arc = vec![0.0];
     for w in path.windows(2) {
         let d = norm(&[w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]]);
@@ -495,7 +514,35 @@ pub fn plan_autotrans(
         time_weight: opts.time_weight,
         energy_weight: opts.energy_weight,
     };
+    // As AutoTrans's global reference: slow the guess down by 1.5 until its
+    // speed, acceleration and jerk are within the limits (at most 10 times).
+    let mut durations = durations;
+    for _ in 0..10 {
+        let Ok(mc) = Minco::new(head, tail, &points[1..m], &durations) else {
+            break;
+        };
+        if within_limits(&mc, &params, opts.samples_per_piece) {
+            break;
+        }
+        durations.iter_mut().for_each(|t| *t *= 1.5);
+    }
     let mut x = Objective::encode(&points[1..m], &durations);
+    let debug_terms = |x: &[f64], label: &str| {
+        if std::env::var("AT_DEBUG").is_err() {
+            return;
+        }
+        let mut g = vec![0.0; x.len()];
+        let mut o = objective.clone();
+        o.time_weight = 0.0;
+        o.energy_weight = 0.0;
+        o.params.w_feasibility = 0.0;
+        o.params.w_quad = 0.0;
+        let obs = o.cost_and_gradient(x, &mut g);
+        let full = objective.cost_and_gradient(x, &mut g);
+        let (_, t) = objective.decode(x);
+        eprintln!("{label}: cost {full:.1} obstacle {obs:.1} T {:.3}", t.iter().sum::<f64>());
+    };
+    debug_terms(&x, "initial");
     let to = Instant::now();
     let mut eval_time = 0.0;
     let result = minimize(&mut x, &opts.lbfgs, |x, g| {
@@ -505,6 +552,7 @@ pub fn plan_autotrans(
         f
     });
     let optimize_time_s = to.elapsed().as_secs_f64();
+    debug_terms(&x, "final");
     let mut g = vec![0.0; x.len()];
     let final_cost = objective.cost_and_gradient(&x, &mut g);
     let minco = objective.minco(&x).map_err(AutoTransError::Minco)?;
