@@ -25,13 +25,19 @@ fn main() {
     if let Ok(pt) = std::env::var("AT_PROBE") {
         let v: Vec<f64> = pt.split(',').filter_map(|x| x.parse().ok()).collect();
         let esdf = polyfly_autotrans::planner::scene_esdf(&scene, &opts).expect("esdf");
-        println!("esdf at {v:?}: {:?}", esdf.distance_gradient(&[v[0], v[1], v[2]]));
+        println!(
+            "esdf at {v:?}: {:?}",
+            esdf.distance_gradient(&[v[0], v[1], v[2]])
+        );
     }
     match plan_autotrans(&scene, &opts) {
         Ok((p, r)) => {
             if std::env::var("AT_DEBUG").is_ok() {
                 for c in p.clearance.pairs.iter().filter(|c| c.certified_m < 0.0) {
-                    eprintln!("  {} vs {}: continuous {:.3} at t {:.3}", c.part, c.obstacle, c.continuous_m, c.time_s);
+                    eprintln!(
+                        "  {} vs {}: continuous {:.3} at t {:.3}",
+                        c.part, c.obstacle, c.continuous_m, c.time_s
+                    );
                 }
             }
             println!(

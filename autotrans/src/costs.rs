@@ -37,10 +37,12 @@ fn smoothed_l1_dual<const N: usize>(x: Dual<N>, mu: f64) -> Dual<N> {
 pub struct CostParams {
     /// Obstacle weight (AutoTrans 55 000).
     pub w_obstacle: f64,
-    /// Speed / acceleration (/ jerk / position box) weight (AutoTrans 400).
+    /// Speed / acceleration (/ jerk) weight (AutoTrans 400).
     pub w_feasibility: f64,
     /// Thrust / tilt weight (AutoTrans 400).
     pub w_quad: f64,
+    /// Payload position-box weight (the obstacle weight by default).
+    pub w_box: f64,
     /// Smoothing of the obstacle penalty (AutoTrans 0.05).
     pub mu_obstacle: f64,
     /// Smoothing of the other penalties (AutoTrans 0.01).
@@ -131,17 +133,10 @@ impl CostParams {
         (val, gp, ga)
     }
 
-    /// The speed, acceleration and jerk limits `ℓ(‖x‖² − x_max²)` and the
-    /// position box `Σ ℓ(p − max) + ℓ(min − p)` (unweighted), with the
-    /// gradient on `(p, v, a, j)`.
-    pub fn feasibility(
-        &self,
-        p: &[f64; 3],
-        v: &[f64; 3],
-        a: &[f64; 3],
-        j: &[f64; 3],
-    ) -> (f64, [[f64; 3]; 4]) {
-        let mut g = [[0.0; 3]; 4];
+    /// The speed, acceleration and jerk limits `ℓ(‖x‖² − x_max²)`
+    /// (unweighted), with the gradient on `(v, a, j)`.
+    pub fn feasibility(&self, v: &[f64; 3], a: &[f64; 3], j: &[f64; 3]) -> (f64, [[f64; 3]; 3]) {
+        let mut g = [[0.0; 3]; 3];
         let mut val = 0.0;
         for (slot, (x, max)) in [(v, self.v_max), (a, self.a_max), (j, self.j_max)]
             .into_iter()
@@ -151,14 +146,25 @@ impl CostParams {
             let (l, dl) = smoothed_l1(n2 - max * max, self.mu_feasibility);
             val += l;
             for i in 0..3 {
-                g[slot + 1][i] += 2.0 * dl * x[i];
+                g[slot][i] += 2.0 * dl * x[i];
             }
         }
+        (val, g)
+    }
+
+    /// The payload position box, `Σ ℓ(p − max + μ) + ℓ(min + μ − p)` with
+    /// `μ` the feasibility smoothing (unweighted; the planner weighs it like
+    /// an obstacle: the box's faces are AutoTrans's map bounds), and its
+    /// gradient on `p`.
+    pub fn position_box(&self, p: &[f64; 3]) -> (f64, [f64; 3]) {
+        let mu = self.mu_feasibility;
+        let mut g = [0.0; 3];
+        let mut val = 0.0;
         for i in 0..3 {
-            let (l, dl) = smoothed_l1(p[i] - self.position_max[i], self.mu_feasibility);
-            let (m, dm) = smoothed_l1(self.position_min[i] - p[i], self.mu_feasibility);
+            let (l, dl) = smoothed_l1(p[i] - self.position_max[i] + mu, mu);
+            let (m, dm) = smoothed_l1(self.position_min[i] + mu - p[i], mu);
             val += l + m;
-            g[0][i] += dl - dm;
+            g[i] += dl - dm;
         }
         (val, g)
     }

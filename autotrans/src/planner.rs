@@ -79,7 +79,10 @@ impl AutoTransOptions {
             quad_weight: 400.0,
             limit_fraction: 0.95,
             tilt_max: 60f64.to_radians(),
-            piece_length: std::env::var("AT_PIECE").ok().and_then(|v| v.parse().ok()).unwrap_or(0.3),
+            piece_length: std::env::var("AT_PIECE")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.3),
             guess_speed_fraction: 0.5,
             lbfgs: LbfgsSettings::default(),
             knot_dt: 0.02,
@@ -237,7 +240,12 @@ impl Objective {
         grad_t.iter_mut().for_each(|v| *v += self.time_weight);
         let k = self.samples.max(1);
         let p = &self.params;
-        let active = [p.w_obstacle != 0.0, p.w_feasibility != 0.0, p.w_quad != 0.0];
+        let active = [
+            p.w_obstacle != 0.0,
+            p.w_feasibility != 0.0,
+            p.w_quad != 0.0,
+            p.w_box != 0.0,
+        ];
         for i in 0..m {
             let ti = durations[i];
             let c = minco.piece_coeffs(i);
@@ -265,12 +273,19 @@ impl Objective {
                     }
                 }
                 if active[1] {
-                    let (v, gf) = p.feasibility(&sigma[0], &sigma[1], &sigma[2], &sigma[3]);
+                    let (v, gf) = p.feasibility(&sigma[1], &sigma[2], &sigma[3]);
                     phi += p.w_feasibility * v;
-                    for d in 0..4 {
+                    for d in 0..3 {
                         for a in 0..3 {
-                            gs[d][a] += p.w_feasibility * gf[d][a];
+                            gs[d + 1][a] += p.w_feasibility * gf[d][a];
                         }
+                    }
+                }
+                if active[3] {
+                    let (v, gb) = p.position_box(&sigma[0]);
+                    phi += p.w_box * v;
+                    for a in 0..3 {
+                        gs[0][a] += p.w_box * gb[a];
                     }
                 }
                 if active[2] {
@@ -362,6 +377,7 @@ pub fn cost_params(scene: &Scene, opts: &AutoTransOptions) -> CostParams {
         w_obstacle: opts.obstacle_weight,
         w_feasibility: opts.feasibility_weight,
         w_quad: opts.quad_weight,
+        w_box: opts.obstacle_weight,
         mu_obstacle: 0.05,
         mu_feasibility: 0.01,
         v_max: opts.limit_fraction * min3(&scene.limits.velocity),
@@ -540,7 +556,10 @@ pub fn plan_autotrans(
         let obs = o.cost_and_gradient(x, &mut g);
         let full = objective.cost_and_gradient(x, &mut g);
         let (_, t) = objective.decode(x);
-        eprintln!("{label}: cost {full:.1} obstacle {obs:.1} T {:.3}", t.iter().sum::<f64>());
+        eprintln!(
+            "{label}: cost {full:.1} obstacle {obs:.1} T {:.3}",
+            t.iter().sum::<f64>()
+        );
     };
     debug_terms(&x, "initial");
     let to = Instant::now();

@@ -48,7 +48,10 @@ fn esdf_matches_exact_box_distances() {
         let (d, g) = esdf.distance_gradient(&p);
         worst = worst.max((d - exact).abs());
         // Voxel centres quantise the surface by up to half a voxel per axis.
-        assert!((d - exact).abs() <= 0.75 * res, "at {p:?}: esdf {d} vs exact {exact}");
+        assert!(
+            (d - exact).abs() <= 0.75 * res,
+            "at {p:?}: esdf {d} vs exact {exact}"
+        );
         // The gradient is that of the trilinear cell (central differences
         // inside the cell).
         for a in 0..3 {
@@ -57,7 +60,11 @@ fn esdf_matches_exact_box_distances() {
             pp[a] += h;
             pm[a] -= h;
             let fd = (esdf.distance_gradient(&pp).0 - esdf.distance_gradient(&pm).0) / (2.0 * h);
-            assert!((fd - g[a]).abs() < 1e-5, "gradient {a} at {p:?}: {} vs {fd}", g[a]);
+            assert!(
+                (fd - g[a]).abs() < 1e-5,
+                "gradient {a} at {p:?}: {} vs {fd}",
+                g[a]
+            );
         }
         checked += 1;
     }
@@ -73,6 +80,12 @@ fn esdf_is_negative_inside_and_inflation_grows_obstacles() {
     let inflated = Esdf::new(&o, [-2.0; 3], [2.0; 3], 0.1, 0.09).expect("esdf");
     assert!(plain.distance_gradient(&[0.0, 0.0, 0.0]).0 < -0.3);
     let p = [1.0, 0.03, -0.02];
-    let (a, b) = (plain.distance_gradient(&p).0, inflated.distance_gradient(&p).0);
-    assert!((a - b - 0.1).abs() < 0.02, "inflation by one voxel: {a} vs {b}");
+    let (a, b) = (
+        plain.distance_gradient(&p).0,
+        inflated.distance_gradient(&p).0,
+    );
+    assert!(
+        (a - b - 0.1).abs() < 0.02,
+        "inflation by one voxel: {a} vs {b}"
+    );
 }

@@ -18,7 +18,7 @@ center = [1.5, 0.25, 0.6]
 size = [0.4, 0.4, 0.6]
 "#;
 
-fn check(weights: [f64; 5], seeds: std::ops::Range<u64>, h: f64, what: &str) {
+fn check(weights: [f64; 6], seeds: std::ops::Range<u64>, h: f64, what: &str) {
     let scene = corridor_scene(3.0, WALL);
     for seed in seeds {
         let (obj, x) = objective(&scene, 4, weights, seed);
@@ -43,29 +43,44 @@ fn check(weights: [f64; 5], seeds: std::ops::Range<u64>, h: f64, what: &str) {
 
 #[test]
 fn time_and_energy_gradient() {
-    check([500.0, 0.0, 0.0, 0.0, 0.0], 0..3, 1e-6, "time");
-    check([0.0, 1.0, 0.0, 0.0, 0.0], 0..6, 1e-6, "energy");
+    check([500.0, 0.0, 0.0, 0.0, 0.0, 0.0], 0..3, 1e-6, "time");
+    check([0.0, 1.0, 0.0, 0.0, 0.0, 0.0], 0..6, 1e-6, "energy");
 }
 
 #[test]
 fn obstacle_gradient() {
     // The block is near the line: the payload, cable and quadrotor spheres touch it.
-    check([0.0, 0.0, 55_000.0, 0.0, 0.0], 0..6, 1e-7, "obstacle");
+    check([0.0, 0.0, 55_000.0, 0.0, 0.0, 0.0], 0..6, 1e-7, "obstacle");
 }
 
 #[test]
 fn feasibility_gradient() {
-    check([0.0, 0.0, 0.0, 400.0, 0.0], 0..6, 1e-6, "feasibility");
+    check([0.0, 0.0, 0.0, 400.0, 0.0, 0.0], 0..6, 1e-6, "feasibility");
+}
+
+#[test]
+fn position_box_gradient() {
+    check(
+        [0.0, 0.0, 0.0, 0.0, 0.0, 55_000.0],
+        0..6,
+        1e-6,
+        "position box",
+    );
 }
 
 #[test]
 fn thrust_tilt_gradient() {
-    check([0.0, 0.0, 0.0, 0.0, 400.0], 0..6, 1e-6, "thrust/tilt");
+    check([0.0, 0.0, 0.0, 0.0, 400.0, 0.0], 0..6, 1e-6, "thrust/tilt");
 }
 
 #[test]
 fn total_gradient() {
-    check([500.0, 1.0, 55_000.0, 400.0, 400.0], 10..14, 1e-7, "total");
+    check(
+        [500.0, 1.0, 55_000.0, 400.0, 400.0, 55_000.0],
+        10..14,
+        1e-7,
+        "total",
+    );
 }
 
 #[test]
@@ -73,9 +88,10 @@ fn penalty_terms_are_active_at_the_test_points() {
     // Each check above must be able to fail: its term is non-zero there.
     let scene = corridor_scene(3.0, WALL);
     for (k, w) in [
-        [0.0, 0.0, 55_000.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0, 400.0, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 400.0],
+        [0.0, 0.0, 55_000.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 400.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 400.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 55_000.0],
     ]
     .into_iter()
     .enumerate()

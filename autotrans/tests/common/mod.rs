@@ -61,12 +61,12 @@ pub fn relative_error(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// The objective of a scene with all weights zero except those set by `weights`
-/// (time, energy, obstacle, feasibility, quad), M pieces along the straight line
+/// (time, energy, obstacle, feasibility, quad, position box), M pieces along the straight line
 /// with waypoints perturbed by `seed`.
 pub fn objective(
     scene: &Scene,
     pieces: usize,
-    weights: [f64; 5],
+    weights: [f64; 6],
     seed: u64,
 ) -> (Objective, Vec<f64>) {
     let opts = AutoTransOptions::published();
@@ -74,6 +74,9 @@ pub fn objective(
     params.w_obstacle = weights[2];
     params.w_feasibility = weights[3];
     params.w_quad = weights[4];
+    params.w_box = weights[5];
+    // A low ceiling so that the position-box term is active.
+    params.position_max[2] = 0.45;
     // A narrow thrust band and tilt cone so that the thrust/tilt term is active.
     params.thrust_range = [8.5, 9.0];
     params.tilt_max = 0.1;
