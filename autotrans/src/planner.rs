@@ -404,8 +404,10 @@ pub fn cost_params(scene: &Scene, opts: &AutoTransOptions) -> CostParams {
 /// the robot's height above the payload (plus 1 m).
 pub fn scene_esdf(scene: &Scene, opts: &AutoTransOptions) -> Result<Esdf, AutoTransError> {
     let pad = scene.robot.params().quad_center_offset() + 1.0;
-    let lo = scene.limits.position_min.map(|v| v - pad);
-    let hi = scene.limits.position_max.map(|v| v + pad);
+    // A world-fixed grid: voxel centres at integer multiples of the resolution.
+    let res = opts.resolution;
+    let lo = scene.limits.position_min.map(|v| ((v - pad) / res).floor() * res);
+    let hi = scene.limits.position_max.map(|v| ((v + pad) / res).ceil() * res);
     Esdf::new(&scene.obstacles, lo, hi, opts.resolution, opts.inflation).ok_or(AutoTransError::Esdf)
 }
 
