@@ -5,6 +5,7 @@
 //! solver. This crate re-exports the workspace crates and holds the binaries.
 
 pub use polyfly_ad as ad;
+pub use polyfly_autotrans as autotrans;
 pub use polyfly_dynamics as dynamics;
 pub use polyfly_geometry as geometry;
 pub use polyfly_planner as planner;

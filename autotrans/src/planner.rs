@@ -406,8 +406,14 @@ pub fn scene_esdf(scene: &Scene, opts: &AutoTransOptions) -> Result<Esdf, AutoTr
     let pad = scene.robot.params().quad_center_offset() + 1.0;
     // A world-fixed grid: voxel centres at integer multiples of the resolution.
     let res = opts.resolution;
-    let lo = scene.limits.position_min.map(|v| ((v - pad) / res).floor() * res);
-    let hi = scene.limits.position_max.map(|v| ((v + pad) / res).ceil() * res);
+    let lo = scene
+        .limits
+        .position_min
+        .map(|v| ((v - pad) / res).floor() * res);
+    let hi = scene
+        .limits
+        .position_max
+        .map(|v| ((v + pad) / res).ceil() * res);
     Esdf::new(&scene.obstacles, lo, hi, opts.resolution, opts.inflation).ok_or(AutoTransError::Esdf)
 }
 

@@ -155,8 +155,34 @@ struct PlanArgs {
     /// objective; 1 = the single plan.
     #[arg(long, value_name = "K", default_value_t = 1)]
     starts: usize,
+    /// Planner: the PolyFly NLP, or the AutoTrans baseline (payload MINCO,
+    /// ESDF sphere penalties, L-BFGS), judged by the same clearance report.
+    #[arg(long, value_enum, default_value_t = PlannerArg::Polyfly)]
+    planner: PlannerArg,
+    /// AutoTrans's margins (with --planner autotrans): published (0.2 m safety
+    /// margin, 1-voxel inflation) or reduced (0.05 m, no inflation).
+    #[arg(long, value_enum, default_value_t = AutoTransMarginsArg::Published)]
+    autotrans_margins: AutoTransMarginsArg,
     #[command(flatten)]
     guess: GuessArgs,
+}
+
+/// The planner of `plan --planner`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum PlannerArg {
+    /// The PolyFly NLP (interior point, three boxes).
+    Polyfly,
+    /// The AutoTrans baseline (MINCO s = 4, ESDF penalties, L-BFGS).
+    Autotrans,
+}
+
+/// The margins of `--planner autotrans`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum AutoTransMarginsArg {
+    /// AutoTrans's published margins: 0.2 m safety margin, obstacles inflated by one 0.1 m voxel.
+    Published,
+    /// Reduced: 0.05 m safety margin, no inflation.
+    Reduced,
 }
 
 /// The initial-guess and warm-start flags that `plan` and `bench` share (the ablations

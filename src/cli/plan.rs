@@ -29,6 +29,9 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
             return EXIT_INVALID;
         }
     };
+    if args.planner == super::PlannerArg::Autotrans {
+        return run_autotrans(args, &scene);
+    }
     if let Some(message) = knots_too_large(args, &scene) {
         eprintln!("error: {message}");
         return EXIT_INVALID;
@@ -107,7 +110,10 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     }
     if args.json {
         match &multi {
-            None => say!("{}", PlanSummary::of(&result).to_json_line()),
+            None => say!(
+                "{}",
+                with_planner(&PlanSummary::of(&result), "polyfly", None)
+            ),
             Some(m) => say!("{}", multistart_json(&result, m)),
         }
     } else {
@@ -117,6 +123,156 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         }
     }
     if result.status.is_success() {
+        EXIT_OK
+    } else {
+        EXIT_NOT_SOLVED
+    }
+}
+
+/// The `plan --json` object: the summary's keys, then `planner` (and, for
+/// AutoTrans, `autotrans`: its verdict and measurements).
+fn with_planner(summary: &PlanSummary, planner: &str, extra: Option<serde_json::Value>) -> String {
+    let mut value = match serde_json::to_value(summary) {
+        Ok(v) => v,
+        Err(e) => return format!("{{\"error\": \"{e}\"}}"),
+    };
+    if let Some(obj) = value.as_object_mut() {
+        obj.insert("planner".into(), planner.into());
+        if let Some(extra) = extra {
+            obj.insert("autotrans".into(), extra);
+        }
+    }
+    value.to_string()
+}
+
+/// `plan --planner autotrans`: the AutoTrans baseline on the scene, its
+/// summary (or JSON) and outputs as for the PolyFly planner.
+fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
+    use polyfly::autotrans::{plan_autotrans, AutoTransOptions};
+    if args.starts > 1 {
+        eprintln!(
+            "error: --starts {} is for the polyfly planner only (not --planner autotrans)",
+            args.starts
+        );
+        return EXIT_INVALID;
+    }
+    if args.solver != super::SolverArg::Polyfly {
+        eprintln!(
+            "error: --solver ipopt is for the polyfly planner only (not --planner autotrans)"
+        );
+        return EXIT_INVALID;
+    }
+    let opts = match args.autotrans_margins {
+        super::AutoTransMarginsArg::Published => AutoTransOptions::published(),
+        super::AutoTransMarginsArg::Reduced => AutoTransOptions::reduced(),
+    };
+    let (plan, report) = match plan_autotrans(scene, &opts) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {}: {e}", args.scene.display());
+            return EXIT_OTHER;
+        }
+    };
+    let mut outputs = None;
+    if let Some(dir) = &args.out {
+        match write_outputs(&plan, scene, Some(&args.scene), dir) {
+            Ok(files) => outputs = Some(files),
+            Err(e) => {
+                eprintln!("error: writing the outputs: {e}");
+                return EXIT_OTHER;
+            }
+        }
+        let viz_input = polyfly_viz::VizInput::from_plan(&plan, scene);
+        if let Err(e) = polyfly_viz::write_all(&viz_input, dir) {
+            eprintln!("warning: the pictures were not drawn: {e}");
+        }
+    }
+    if args.json {
+        let extra = serde_json::json!({
+            "verdict": report.verdict.as_str(),
+            "lbfgs_status": report.lbfgs_status.as_str(),
+            "evaluations": report.evaluations,
+            "pieces": report.pieces,
+            "guess": report.guess,
+            "safe_margin_m": report.safe_margin,
+            "inflation_m": report.inflation,
+            "radii_m": report.radii,
+            "esdf_time_s": report.esdf_time_s,
+            "guess_time_s": report.guess_time_s,
+            "optimize_time_s": report.optimize_time_s,
+            "judge_time_s": report.judge_time_s,
+            "posing_deviation_m": report.posing_deviation_m,
+        });
+        say!(
+            "{}",
+            with_planner(&PlanSummary::of(&plan), "autotrans", Some(extra))
+        );
+    } else {
+        let c = &plan.clearance;
+        say!(
+            "{} · planner autotrans ({} margins: safety {:.2} m, inflation {:.2} m) · {} ({})",
+            plan.scene,
+            match args.autotrans_margins {
+                super::AutoTransMarginsArg::Published => "published",
+                super::AutoTransMarginsArg::Reduced => "reduced",
+            },
+            report.safe_margin,
+            report.inflation,
+            plan.status.as_str(),
+            report.verdict.as_str()
+        );
+        say!(
+            "  flight time   T = {:.4} s over {} MINCO pieces (posed as {} steps of {:.4} s)",
+            plan.duration_s,
+            report.pieces,
+            plan.dt.len(),
+            plan.dt.first().copied().unwrap_or(0.0)
+        );
+        say!(
+            "  path length   {:.3} m (payload knots)",
+            plan.path_length_m
+        );
+        say!("  objective     {:.6}", plan.objective);
+        say!(
+            "  optimiser     L-BFGS {}: {} iterations, {} evaluations; {:.3} s in all (ESDF {:.3} s, guess {:.3} s, L-BFGS {:.3} s, judge {:.3} s)",
+            report.lbfgs_status.as_str(),
+            report.iterations,
+            report.evaluations,
+            plan.stats.total_time_s,
+            report.esdf_time_s,
+            report.guess_time_s,
+            report.optimize_time_s,
+            report.judge_time_s
+        );
+        say!(
+            "  clearance     knots {:.4} m, continuous {:.4} m, certified {:.4} m: {}",
+            c.min_knots_m,
+            c.min_continuous_m,
+            c.certified_m,
+            if c.collision_free() {
+                "collision-free"
+            } else {
+                "COLLIDES"
+            }
+        );
+        let f = &plan.feasibility;
+        say!(
+            "  feasibility   bounds {:.1e} (between knots {:.1e}), start {:.1e}, goal excess {:.1e}; posing deviation {:.1e} m",
+            f.bound_violation,
+            f.continuous_bound_violation,
+            f.start_error,
+            f.goal_excess,
+            report.posing_deviation_m
+        );
+        if let Some(files) = outputs {
+            say!(
+                "  outputs       {}, {}",
+                files.json.display(),
+                files.csv.display()
+            );
+        }
+    }
+    if plan.status.is_success() {
         EXIT_OK
     } else {
         EXIT_NOT_SOLVED
@@ -133,6 +289,7 @@ fn multistart_json(plan: &Plan, m: &MultiStartPlan) -> String {
         Err(e) => return format!("{{\"error\": \"{e}\"}}"),
     };
     if let Some(obj) = value.as_object_mut() {
+        obj.insert("planner".into(), "polyfly".into());
         obj.insert("starts".into(), m.outcomes.len().into());
         obj.insert("chosen_start".into(), m.chosen.into());
         obj.insert("multistart_wall_time_s".into(), m.wall_time_s.into());
