@@ -131,7 +131,7 @@ pub fn minimize(
     while iterations < settings.max_iterations {
         iterations += 1;
         let dg0 = dot(&d, &g);
-        if !(dg0 < 0.0) {
+        if dg0.is_nan() || dg0 >= 0.0 {
             // Not a descent direction: restart from steepest descent.
             s_hist.clear();
             y_hist.clear();
@@ -140,7 +140,7 @@ pub fn minimize(
             }
         }
         let dg0 = dot(&d, &g);
-        if !(dg0 < 0.0) {
+        if dg0.is_nan() || dg0 >= 0.0 {
             status = LbfgsStatus::Converged;
             break;
         }

@@ -39,6 +39,9 @@
 //!   resampled into pieces of about 1 m; success is decided by PolyFly's
 //!   judge, not by AutoTrans's ESDF post-check.
 
+// Index loops over 3-vectors and coefficient rows read like the maths.
+#![allow(clippy::needless_range_loop)]
+
 pub mod costs;
 pub mod esdf;
 pub mod lbfgs;

@@ -83,7 +83,7 @@ impl BandLu {
         let n = self.n;
         for k in 0..n {
             let piv = self.get(k, k);
-            if !(piv.abs() > 1e-300) || !piv.is_finite() {
+            if !piv.is_finite() || piv.abs() <= 1e-300 {
                 return Err(MincoError::Singular(k));
             }
             for i in (k + 1)..n.min(k + self.kl + 1) {

@@ -79,7 +79,7 @@ impl AutoTransOptions {
             quad_weight: 400.0,
             limit_fraction: 0.95,
             tilt_max: 60f64.to_radians(),
-            piece_length: std::env::var("AT_PIECE")
+            piece_length: 0.3,
                 .ok()
                 .and_then(|v| v.parse().ok())
                 .unwrap_or(0.3),
@@ -551,25 +551,6 @@ pub fn plan_autotrans(
         durations.iter_mut().for_each(|t| *t *= 1.5);
     }
     let mut x = Objective::encode(&points[1..m], &durations);
-    let debug_terms = |x: &[f64], label: &str| {
-        if std::env::var("AT_DEBUG").is_err() {
-            return;
-        }
-        let mut g = vec![0.0; x.len()];
-        let mut o = objective.clone();
-        o.time_weight = 0.0;
-        o.energy_weight = 0.0;
-        o.params.w_feasibility = 0.0;
-        o.params.w_quad = 0.0;
-        let obs = o.cost_and_gradient(x, &mut g);
-        let full = objective.cost_and_gradient(x, &mut g);
-        let (_, t) = objective.decode(x);
-        eprintln!(
-            "{label}: cost {full:.1} obstacle {obs:.1} T {:.3}",
-            t.iter().sum::<f64>()
-        );
-    };
-    debug_terms(&x, "initial");
     let to = Instant::now();
     let mut eval_time = 0.0;
     let result = minimize(&mut x, &opts.lbfgs, |x, g| {
@@ -579,7 +560,6 @@ pub fn plan_autotrans(
         f
     });
     let optimize_time_s = to.elapsed().as_secs_f64();
-    debug_terms(&x, "final");
     let mut g = vec![0.0; x.len()];
     let final_cost = objective.cost_and_gradient(&x, &mut g);
     let minco = objective.minco(&x).map_err(AutoTransError::Minco)?;

@@ -1,6 +1,8 @@
 //! Every cost term's analytic gradient against central finite differences,
 //! at random points (relative error ≤ 1e-6 in the max norm).
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::{corridor_scene, finite_difference, objective, relative_error};
