@@ -80,9 +80,6 @@ impl AutoTransOptions {
             limit_fraction: 0.95,
             tilt_max: 60f64.to_radians(),
             piece_length: 0.3,
-                .ok()
-                .and_then(|v| v.parse().ok())
-                .unwrap_or(0.3),
             guess_speed_fraction: 0.5,
             lbfgs: LbfgsSettings::default(),
             knot_dt: 0.02,
