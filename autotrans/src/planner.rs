@@ -150,6 +150,10 @@ pub struct AutoTransReport {
     /// Largest distance between the MINCO and the piecewise-constant-jerk
     /// trajectory it was posed as, at the step midpoints, m.
     pub posing_deviation_m: f64,
+    /// AutoTrans's own post-check: the smallest ESDF distance of a sphere
+    /// centre less its bare radius (no margin) over the posed knots, m; it
+    /// passes when ≥ 0. Reported only: the judge decides the status.
+    pub own_check_m: f64,
     /// Safety margin used, m.
     pub safe_margin: f64,
     /// Inflation used, m.
@@ -329,6 +333,19 @@ impl Objective {
         }
         cost
     }
+}
+
+/// The smallest `d(centre) − r` (bare radius) over the spheres at `(p, a)`.
+fn sphere_clearance(esdf: &Esdf, params: &CostParams, p: &[f64; 3], a: &[f64; 3]) -> f64 {
+    let (n, _) = crate::costs::up_direction(a, params.gravity);
+    params
+        .spheres()
+        .iter()
+        .map(|&(s, r, _)| {
+            let c = [p[0] + s * n[0], p[1] + s * n[1], p[2] + s * n[2]];
+            esdf.distance_gradient(&c).0 - (r - params.margin)
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Whether the speed, acceleration and jerk of `mc` stay within the limits of
@@ -547,6 +564,7 @@ pub fn plan_autotrans(
         }
         durations.iter_mut().for_each(|t| *t *= 1.5);
     }
+    let initial = Minco::new(head, tail, &points[1..m], &durations).ok();
     let mut x = Objective::encode(&points[1..m], &durations);
     let to = Instant::now();
     let mut eval_time = 0.0;
@@ -602,6 +620,13 @@ pub fn plan_autotrans(
         f64::NEG_INFINITY,
     );
     let feasibility = feasibility(scene, &pos, &vel, &acc, &jerk, &dts);
+    // AutoTrans's own post-check: every sphere's centre at least its bare
+    // radius from the obstacles on the (inflated) ESDF, at the posed knots.
+    let own_check_m = pos
+        .iter()
+        .zip(&acc)
+        .map(|(p, a)| sphere_clearance(&objective.esdf, &params, p, a))
+        .fold(f64::INFINITY, f64::min);
     let judge_time_s = tj.elapsed().as_secs_f64();
     let bounds_ok = feasibility.bound_violation <= BOUND_TOLERANCE
         && feasibility.continuous_bound_violation <= BOUND_TOLERANCE
@@ -672,7 +697,13 @@ pub fn plan_autotrans(
         margin_m: scene.planner.margin,
         clearance,
         feasibility,
-        guess_positions: points,
+        guess_positions: match &initial {
+            // The initial MINCO at the same fractions of its duration as the knots.
+            Some(mc) => (0..=n)
+                .map(|k| mc.derivative_at(0, mc.total_duration() * k as f64 / n as f64))
+                .collect(),
+            None => vec![scene.start; n + 1],
+        },
         x: x.clone(),
         lambda: Vec::new(),
         z_l: Vec::new(),
@@ -705,6 +736,7 @@ pub fn plan_autotrans(
         optimize_time_s,
         judge_time_s,
         posing_deviation_m,
+        own_check_m,
         safe_margin: opts.safe_margin,
         inflation: opts.inflation,
         radii: [params.r_payload, params.r_cable, params.r_quad],

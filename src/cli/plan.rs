@@ -202,6 +202,7 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
             "optimize_time_s": report.optimize_time_s,
             "judge_time_s": report.judge_time_s,
             "posing_deviation_m": report.posing_deviation_m,
+            "own_check_m": report.own_check_m,
         });
         say!(
             "{}",
@@ -256,6 +257,15 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
             }
         );
         let f = &plan.feasibility;
+        say!(
+            "  AutoTrans's own check (ESDF vs bare radii at the knots): {:.4} m ({})",
+            report.own_check_m,
+            if report.own_check_m >= 0.0 {
+                "passes"
+            } else {
+                "fails"
+            }
+        );
         say!(
             "  feasibility   bounds {:.1e} (between knots {:.1e}), start {:.1e}, goal excess {:.1e}; posing deviation {:.1e} m",
             f.bound_violation,
