@@ -33,11 +33,23 @@ fn plan_autotrans_json_has_the_summary_keys_and_the_planner() {
 }
 
 #[test]
-fn plan_polyfly_json_says_its_planner() {
-    let out = polyfly(&["plan", "scenes/maze_7.toml", "--json", "--max-iter", "3"]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let v: serde_json::Value = serde_json::from_str(stdout.trim()).expect("one JSON object");
-    assert_eq!(v["planner"], "polyfly");
+fn plan_polyfly_json_says_its_planner_when_asked() {
+    let json = |extra: &[&str]| {
+        let mut args = vec!["plan", "scenes/maze_7.toml", "--json", "--max-iter", "3"];
+        args.extend_from_slice(extra);
+        let out = polyfly(&args);
+        let v: serde_json::Value =
+            serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim())
+                .expect("one JSON object");
+        v
+    };
+    let named = json(&["--planner", "polyfly"]);
+    assert_eq!(named["planner"], "polyfly");
+    assert!(named.get("autotrans").is_none());
+    // Without --planner the object is the unchanged summary.
+    let plain = json(&[]);
+    assert!(plain.get("planner").is_none());
+    assert_eq!(plain.as_object().map(|o| o.len()), Some(SUMMARY_KEYS.len()));
 }
 
 #[test]

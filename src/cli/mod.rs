@@ -155,10 +155,11 @@ struct PlanArgs {
     /// objective; 1 = the single plan.
     #[arg(long, value_name = "K", default_value_t = 1)]
     starts: usize,
-    /// Planner: the PolyFly NLP, or the AutoTrans baseline (payload MINCO,
-    /// ESDF sphere penalties, L-BFGS), judged by the same clearance report.
-    #[arg(long, value_enum, default_value_t = PlannerArg::Polyfly)]
-    planner: PlannerArg,
+    /// Planner: polyfly (the PolyFly NLP; the default) or autotrans (the
+    /// AutoTrans baseline: payload MINCO, ESDF sphere penalties, L-BFGS), judged
+    /// by the same clearance report. Given, `--json` says it in `planner`.
+    #[arg(long, value_enum, value_name = "P")]
+    planner: Option<PlannerArg>,
     /// AutoTrans's margins (with --planner autotrans): published (0.2 m safety
     /// margin, 1-voxel inflation) or reduced (0.05 m, no inflation).
     #[arg(long, value_enum, default_value_t = AutoTransMarginsArg::Published)]

@@ -29,7 +29,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
             return EXIT_INVALID;
         }
     };
-    if args.planner == super::PlannerArg::Autotrans {
+    if args.planner == Some(super::PlannerArg::Autotrans) {
         return run_autotrans(args, &scene);
     }
     if let Some(message) = knots_too_large(args, &scene) {
@@ -110,11 +110,15 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     }
     if args.json {
         match &multi {
+            // Without --planner the object is unchanged (no `planner` key).
+            None if args.planner.is_none() => {
+                say!("{}", PlanSummary::of(&result).to_json_line())
+            }
             None => say!(
                 "{}",
                 with_planner(&PlanSummary::of(&result), "polyfly", None)
             ),
-            Some(m) => say!("{}", multistart_json(&result, m)),
+            Some(m) => say!("{}", multistart_json(&result, m, args.planner.is_some())),
         }
     } else {
         print_summary(&result, backend, outputs.as_ref(), &pictures);
@@ -129,8 +133,8 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     }
 }
 
-/// The `plan --json` object: the summary's keys, then `planner` (and, for
-/// AutoTrans, `autotrans`: its verdict and measurements).
+/// The `plan --json` object with `--planner`: the summary's keys, then
+/// `planner` (and, for AutoTrans, `autotrans`: its verdict and measurements).
 fn with_planner(summary: &PlanSummary, planner: &str, extra: Option<serde_json::Value>) -> String {
     let mut value = match serde_json::to_value(summary) {
         Ok(v) => v,
@@ -292,14 +296,16 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
 /// The `plan --json` object of a multi-start: the chosen plan's summary (its keys
 /// unchanged), then `starts`, `chosen_start`, `multistart_wall_time_s` and
 /// `start_outcomes`.
-fn multistart_json(plan: &Plan, m: &MultiStartPlan) -> String {
+fn multistart_json(plan: &Plan, m: &MultiStartPlan, say_planner: bool) -> String {
     let summary = PlanSummary::of(plan);
     let mut value = match serde_json::to_value(&summary) {
         Ok(v) => v,
         Err(e) => return format!("{{\"error\": \"{e}\"}}"),
     };
     if let Some(obj) = value.as_object_mut() {
-        obj.insert("planner".into(), "polyfly".into());
+        if say_planner {
+            obj.insert("planner".into(), "polyfly".into());
+        }
         obj.insert("starts".into(), m.outcomes.len().into());
         obj.insert("chosen_start".into(), m.chosen.into());
         obj.insert("multistart_wall_time_s".into(), m.wall_time_s.into());

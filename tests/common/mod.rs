@@ -64,8 +64,8 @@ pub const START_OUTCOME_KEYS: [&str; 11] = [
     "certified_clearance_m",
 ];
 
-/// The keys `plan --json` adds to [`SUMMARY_KEYS`] (not `bench`): `planner`
-/// (`polyfly` or `autotrans`), and `autotrans` (an object, only with
-/// `--planner autotrans`).
+/// The keys `plan --json --planner P` adds to [`SUMMARY_KEYS`] (not `bench`,
+/// not `plan` without `--planner`): `planner` (`polyfly` or `autotrans`), and
+/// `autotrans` (an object, only with `--planner autotrans`).
 #[allow(dead_code)]
 pub const PLANNER_KEYS: [&str; 2] = ["planner", "autotrans"];
