@@ -184,14 +184,18 @@ pub struct Objective {
 }
 
 impl Objective {
-    /// Number of variables, `3(M − 1) + M`.
+    /// Number of variables, `3(M − 1) + M` (0 without pieces).
     pub fn dimension(&self) -> usize {
-        3 * (self.pieces - 1) + self.pieces
+        (4 * self.pieces).saturating_sub(3)
     }
 
-    /// Splits `x` into the inner waypoints and the durations.
+    /// Splits `x` into the inner waypoints and the durations (empty if `x`
+    /// does not have [`Objective::dimension`] entries).
     pub fn decode(&self, x: &[f64]) -> (Vec<[f64; 3]>, Vec<f64>) {
         let m = self.pieces;
+        if m == 0 || x.len() != self.dimension() {
+            return (Vec::new(), Vec::new());
+        }
         let q = (0..m - 1)
             .map(|i| [x[3 * i], x[3 * i + 1], x[3 * i + 2]])
             .collect();
@@ -208,15 +212,24 @@ impl Objective {
 
     /// The MINCO of `x`.
     pub fn minco(&self, x: &[f64]) -> Result<Minco, crate::minco::MincoError> {
+        if self.pieces == 0 || x.len() != self.dimension() {
+            return Err(crate::minco::MincoError::BadSize {
+                durations: self.pieces,
+                waypoints: x.len(),
+            });
+        }
         let (q, t) = self.decode(x);
         Minco::new(self.head, self.tail, &q, &t)
     }
 
-    /// The cost at `x`, its gradient written into `g` (`+∞` if the MINCO
-    /// cannot be built or a value is not finite).
+    /// The cost at `x`, its gradient written into `g` (`+∞` if `x` or `g`
+    /// has the wrong length, the MINCO cannot be built or a value is not finite).
     pub fn cost_and_gradient(&self, x: &[f64], g: &mut [f64]) -> f64 {
         let m = self.pieces;
         g.iter_mut().for_each(|v| *v = 0.0);
+        if g.len() != x.len() {
+            return f64::INFINITY;
+        }
         let Ok(minco) = self.minco(x) else {
             return f64::INFINITY;
         };

@@ -79,3 +79,14 @@ fn bad_options_are_errors() {
     opts.safe_margin = f64::NAN;
     assert!(plan_autotrans(&scene, &opts).is_err());
 }
+
+#[test]
+fn wrong_lengths_are_not_panics() {
+    let scene = corridor_scene(3.0, "");
+    let (obj, x) = common::objective(&scene, 3, [1.0; 6], 0);
+    let mut g = vec![0.0; x.len()];
+    assert!(obj.cost_and_gradient(&x, &mut g).is_finite());
+    assert_eq!(obj.cost_and_gradient(&x[1..], &mut g[1..]), f64::INFINITY);
+    assert_eq!(obj.cost_and_gradient(&x, &mut g[1..]), f64::INFINITY);
+    assert!(obj.minco(&x[1..]).is_err());
+}
