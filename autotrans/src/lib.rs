@@ -36,8 +36,14 @@
 //!   does not have: the judge applies the scene's jerk and position bounds.
 //! - The sample-spacing variance term (w = 400) is left out.
 //! - The front end is PolyFly's grid A* (not AutoTrans's kinodynamic A*),
-//!   resampled into pieces of about 1 m; success is decided by PolyFly's
-//!   judge, not by AutoTrans's ESDF post-check.
+//!   resampled into pieces of about 0.3 m and slowed down by 1.5 until within
+//!   the limits; the ESDF grid is world-fixed (voxel centres at multiples of
+//!   the resolution); the penalty targets 95 % of the limits. Success is
+//!   decided by PolyFly's judge, not by AutoTrans's ESDF post-check (that one
+//!   is reported as [`AutoTransReport::own_check_m`]).
+//! - The thrust and tilt use the full flatness map written for dual numbers
+//!   ([`costs::thrust_and_axis`]; `polyfly_dynamics::flatness_map` is
+//!   `f64`-only); a test checks the two agree to 1e-9.
 
 // Index loops over 3-vectors and coefficient rows read like the maths.
 #![allow(clippy::needless_range_loop)]
