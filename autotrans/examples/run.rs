@@ -1,5 +1,6 @@
 //! `cargo run --release -p polyfly-autotrans --example run -- SCENE [reduced]`:
-//! one AutoTrans plan of a scene, summarised on one line.
+//! one AutoTrans plan of a scene, summarised on one line (`AT_DEBUG=1` also
+//! lists the colliding pairs, `AT_PROBE=x,y,z` prints the ESDF at a point).
 
 use polyfly_autotrans::{plan_autotrans, AutoTransOptions};
 use polyfly_planner::scene::load_scene;
@@ -68,6 +69,3 @@ fn main() {
         }
     }
 }
-
-#[allow(dead_code)]
-fn probe() {}
