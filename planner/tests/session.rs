@@ -313,3 +313,21 @@ fn every_warm_variant_keeps_an_unchanged_plan() {
         );
     }
 }
+
+#[test]
+#[ignore = "issue 14 target not met: median warm re-plan <= 10 iterations; measured 47.5 on maze_7 (57.5 over the 12 scenes, docs/benchmarks.md)"]
+fn warm_replans_after_events_need_at_most_ten_iterations() {
+    use polyfly_planner::receding::{run_receding, RecedingOptions};
+    let s = scene(SCENE);
+    let run = RecedingOptions {
+        events: 6,
+        compare_cold: false,
+        ..RecedingOptions::default()
+    };
+    let summary = run_receding(&s, &PlanOptions::default(), &run, |_, _, _| {}).unwrap();
+    assert!(
+        summary.iterations <= 10.0,
+        "median {} iterations",
+        summary.iterations
+    );
+}
