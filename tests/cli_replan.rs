@@ -141,6 +141,16 @@ fn out_draws_the_plans_in_one_top_view() {
     let svg = std::fs::read_to_string(dir.join("replan_top.svg")).expect("the picture");
     assert!(svg.starts_with("<svg") || svg.contains("<svg"));
     assert!(svg.contains("re-plan 1") && svg.contains("first plan"));
+    for event in ["event_00", "event_01"] {
+        let t: Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.join(event).join("trajectory.json")).expect(event),
+        )
+        .expect("JSON");
+        assert!(
+            t["payload_position"].as_array().unwrap().len() > 2,
+            "{event}"
+        );
+    }
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("median warm"), "{text}");
     let _ = std::fs::remove_dir_all(&dir);

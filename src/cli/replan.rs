@@ -2,6 +2,7 @@
 //! re-plans (and cold ones for comparison); a table, or one JSON line per event
 //! and a summary line.
 
+use polyfly_planner::output::write_outputs;
 use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
 use polyfly_planner::receding::{run_receding, RecedingOptions};
 use polyfly_planner::scene::load_scene;
@@ -79,11 +80,19 @@ pub(super) fn run(args: &ReplanArgs) -> i32 {
         );
     }
     let mut plans: Vec<Plan> = Vec::new();
+    let mut write_error: Option<String> = None;
     let mut all_success = true;
     let result =
         run_receding(&scene, &opts, &run, |event, plan, record| {
-            if args.out.is_some() {
+            if let Some(dir) = &args.out {
                 plans.push(plan.clone());
+                // Every plan's trajectory.json / .csv, as `plan --out` writes them
+                // (the scene file recorded is SCENE: the events' moves are in the
+                // JSON lines).
+                let sub = dir.join(format!("event_{event:02}"));
+                if let Err(e) = write_outputs(plan, &scene, Some(&args.scene), &sub) {
+                    write_error.get_or_insert(format!("{}: {e}", sub.display()));
+                }
             }
             let Some(r) = record else {
                 all_success &= plan.status.is_success();
@@ -161,6 +170,10 @@ pub(super) fn run(args: &ReplanArgs) -> i32 {
             summary.events,
             summary.stopped.as_deref().map_or(String::new(), |s| format!("; stopped {s}"))
         );
+    }
+    if let Some(e) = write_error {
+        eprintln!("error: writing the outputs: {e}");
+        return EXIT_OTHER;
     }
     if let Some(dir) = &args.out {
         if let Err(e) = super::replan_plot::write_top_view(&scene, &plans, dir) {
