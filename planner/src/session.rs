@@ -28,7 +28,6 @@ use crate::plan::{
 };
 use crate::scene::{Obstacle, Safety, Scene};
 use crate::warm_start::dual_warm_start_where;
-use polyfly_dynamics::zoh_step;
 
 /// A shrinking-horizon re-plan keeps at least this many steps; with fewer left
 /// the re-plan spreads the rest of the plan over the scene's knots.
@@ -576,20 +575,14 @@ impl Planner {
     }
 }
 
-/// The payload state `t` seconds into plan `p` (clamped to `[0, T]`).
+/// The payload state `t` seconds into plan `p` (clamped to `[0, T]`), as 9 numbers.
 fn state_of(p: &Plan, t: f64) -> [f64; 9] {
-    let n = p.dt.len();
-    let t = t.clamp(0.0, p.duration_s);
-    // The step that holds t: the last knot time ≤ t.
-    let k =
-        p.t.partition_point(|&tk| tk <= t)
-            .saturating_sub(1)
-            .min(n - 1);
+    let (position, velocity, acceleration, _) = crate::output::state_at(p, t);
     let mut x = [0.0; 9];
-    x[..3].copy_from_slice(&p.payload_position[k]);
-    x[3..6].copy_from_slice(&p.payload_velocity[k]);
-    x[6..].copy_from_slice(&p.payload_acceleration[k]);
-    zoh_step(&x, &p.jerk[k], (t - p.t[k]).max(0.0))
+    x[..3].copy_from_slice(&position);
+    x[3..6].copy_from_slice(&velocity);
+    x[6..].copy_from_slice(&acceleration);
+    x
 }
 
 /// The time of the point of plan `p` nearest to `position` (knots and 8
