@@ -183,7 +183,7 @@ pub fn run_receding(
                 let i = (rng.next_u64() % n_obs as u64) as usize;
                 let d = disc(&mut rng, run.obstacle_move_m);
                 let mut obstacles = session.scene().obstacles.clone();
-                obstacles[i] = translated(&obstacles[i], d);
+                obstacles[i] = obstacles[i].translated(d);
                 which = Some((obstacles[i].name.clone(), d));
                 candidate.obstacles = Some(obstacles);
             }
@@ -276,13 +276,4 @@ fn disc(rng: &mut SplitMix64, r: f64) -> [f64; 3] {
             return [r * x, r * y, 0.0];
         }
     }
-}
-
-/// The obstacle moved by `d` (m): `A y ≤ b + A d`.
-pub fn translated(o: &crate::scene::Obstacle, d: [f64; 3]) -> crate::scene::Obstacle {
-    let mut out = o.clone();
-    for (a, b) in out.a.iter().zip(out.b.iter_mut()) {
-        *b += a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
-    }
-    out
 }

@@ -4,7 +4,6 @@
 mod solve_common;
 
 use polyfly_planner::plan::{plan, PlanOptions};
-use polyfly_planner::receding::translated;
 use polyfly_planner::scene::{Obstacle, Scene};
 use polyfly_planner::session::{Planner, SceneUpdate, SessionError, StartState};
 use solve_common::scene;
@@ -155,7 +154,7 @@ fn a_moved_obstacle_and_goal() {
     let s = scene(SCENE);
     let mut p = session(&s);
     let mut obstacles = s.obstacles.clone();
-    obstacles[0] = translated(&obstacles[0], [0.03, -0.02, 0.0]);
+    obstacles[0] = obstacles[0].translated([0.03, -0.02, 0.0]);
     let goal = [
         s.goal.position[0],
         s.goal.position[1] + 0.05,

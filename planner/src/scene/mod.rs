@@ -299,6 +299,15 @@ impl Obstacle {
         }
     }
 
+    /// The obstacle moved by `d` (m, world frame): `A y ≤ b + A d`, same name.
+    pub fn translated(&self, d: Vec3) -> Obstacle {
+        let mut out = self.clone();
+        for (a, b) in out.a.iter().zip(out.b.iter_mut()) {
+            *b += dot(*a, d);
+        }
+        out
+    }
+
     /// Signed value max_k (a_k · y − b_k): ≤ 0 inside, the distance to the nearest face
     /// plane outside (a lower bound of the true distance).
     pub fn max_violation(&self, y: Vec3) -> f64 {
