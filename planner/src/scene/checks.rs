@@ -55,37 +55,102 @@ pub(crate) fn check_geometry(scene: &Scene, checker: &Checker<'_>) -> Result<(),
         ("start", "start.position", scene.start),
         ("goal", "goal.position", scene.goal.position),
     ] {
-        for (part, center, half) in rest_parts(scene, p) {
-            let part_poly = OrientedBox::axis_aligned(center, half)
-                .map(|b| b.to_polytope())
-                .map_err(|e| checker.invalid(key, format!("the robot's {part} box: {e}")))?;
-            for (o, poly) in scene.obstacles.iter().zip(&polytopes) {
-                let distance = distance(&part_poly, poly).map_err(|e| {
-                    checker.invalid(
-                        key,
-                        format!(
-                            "the distance of the robot's {part} to obstacle `{}` failed: {e}",
-                            o.name
-                        ),
-                    )
-                })?;
-                // 1e-9 m absorbs the solver's round-off on scenes built exactly at the margin.
-                if distance < margin - 1e-9 {
-                    return Err(SceneError::Collision(Box::new(RestCollision {
-                        file: checker.file.clone(),
-                        line: checker.locator.line(key),
-                        key,
-                        at,
-                        obstacle: o.name.clone(),
-                        part,
-                        distance,
-                        margin,
-                    })));
-                }
+        match rest_check(scene, p, &polytopes) {
+            RestCheck::Clear => {}
+            RestCheck::TooClose {
+                part,
+                obstacle,
+                distance,
+            } => {
+                return Err(SceneError::Collision(Box::new(RestCollision {
+                    file: checker.file.clone(),
+                    line: checker.locator.line(key),
+                    key,
+                    at,
+                    obstacle: scene.obstacles[obstacle].name.clone(),
+                    part,
+                    distance,
+                    margin,
+                })));
+            }
+            RestCheck::Failed {
+                part,
+                obstacle: None,
+                error,
+            } => return Err(checker.invalid(key, format!("the robot's {part} box: {error}"))),
+            RestCheck::Failed {
+                part,
+                obstacle: Some(k),
+                error,
+            } => {
+                return Err(checker.invalid(
+                    key,
+                    format!(
+                        "the distance of the robot's {part} to obstacle `{}` failed: {error}",
+                        scene.obstacles[k].name
+                    ),
+                ))
             }
         }
     }
     Ok(())
+}
+
+/// The first thing that keeps the robot at rest at `p` from the margin.
+enum RestCheck {
+    /// Every part at least `margin` from every obstacle.
+    Clear,
+    /// `part` is `distance` m from obstacle `obstacle` (index), less than the margin.
+    TooClose {
+        part: &'static str,
+        obstacle: usize,
+        distance: f64,
+    },
+    /// The part's box (`obstacle: None`) or its distance to an obstacle failed.
+    Failed {
+        part: &'static str,
+        obstacle: Option<usize>,
+        error: GeometryError,
+    },
+}
+
+/// The robot at rest with the payload centre at `p` (cable vertical) against the
+/// obstacles' `polytopes` (scene order), part by part.
+fn rest_check(scene: &Scene, p: Vec3, polytopes: &[Polytope]) -> RestCheck {
+    let margin = scene.planner.margin;
+    for (part, center, half) in rest_parts(scene, p) {
+        let part_poly = match OrientedBox::axis_aligned(center, half) {
+            Ok(b) => b.to_polytope(),
+            Err(error) => {
+                return RestCheck::Failed {
+                    part,
+                    obstacle: None,
+                    error,
+                }
+            }
+        };
+        for (k, poly) in polytopes.iter().enumerate() {
+            match distance(&part_poly, poly) {
+                // 1e-9 m absorbs the solver's round-off on scenes built exactly at the margin.
+                Ok(d) if d < margin - 1e-9 => {
+                    return RestCheck::TooClose {
+                        part,
+                        obstacle: k,
+                        distance: d,
+                    }
+                }
+                Ok(_) => {}
+                Err(error) => {
+                    return RestCheck::Failed {
+                        part,
+                        obstacle: Some(k),
+                        error,
+                    }
+                }
+            }
+        }
+    }
+    RestCheck::Clear
 }
 
 /// Exact distance, m (0 when the sets meet).
@@ -99,20 +164,24 @@ fn distance(a: &Polytope, b: &Polytope) -> Result<f64, GeometryError> {
 /// not a valid polytope, or a distance that cannot be computed, counts as a
 /// collision at distance 0 (the caller validates obstacles first).
 pub fn rest_collision(scene: &Scene, p: Vec3) -> Option<(&'static str, String, f64)> {
-    let margin = scene.planner.margin;
-    for (part, center, half) in rest_parts(scene, p) {
-        let Ok(part_poly) = OrientedBox::axis_aligned(center, half).map(|b| b.to_polytope()) else {
-            return Some((part, String::new(), 0.0));
-        };
-        for o in &scene.obstacles {
-            let d = o
-                .polytope()
-                .and_then(|poly| distance(&part_poly, &poly))
-                .unwrap_or(0.0);
-            if d < margin - 1e-9 {
-                return Some((part, o.name.clone(), d));
-            }
+    let mut polytopes = Vec::with_capacity(scene.obstacles.len());
+    for o in &scene.obstacles {
+        match o.polytope() {
+            Ok(poly) => polytopes.push(poly),
+            Err(_) => return Some(("robot", o.name.clone(), 0.0)),
         }
     }
-    None
+    match rest_check(scene, p, &polytopes) {
+        RestCheck::Clear => None,
+        RestCheck::TooClose {
+            part,
+            obstacle,
+            distance,
+        } => Some((part, scene.obstacles[obstacle].name.clone(), distance)),
+        RestCheck::Failed { part, obstacle, .. } => Some((
+            part,
+            obstacle.map_or_else(String::new, |k| scene.obstacles[k].name.clone()),
+            0.0,
+        )),
+    }
 }
