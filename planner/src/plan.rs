@@ -606,17 +606,7 @@ pub fn solve_prepared_with<E>(
     let mut hull = hull;
     let mut solve_time_s = ts.elapsed().as_secs_f64();
     let report = |traj: &Trajectory, refine_to: f64, list_below: f64| {
-        clearance_report_with(
-            &scene,
-            &traj.positions,
-            &traj.velocities,
-            &traj.accelerations,
-            &traj.jerks,
-            &traj.dts,
-            opts.clearance_samples,
-            refine_to,
-            list_below,
-        )
+        traj.clearance(&scene, opts.clearance_samples, refine_to, list_below)
     };
     let floor = data.margin - CONTINUOUS_TOLERANCE;
     let (traj, clearance) = loop {
@@ -632,17 +622,11 @@ pub fn solve_prepared_with<E>(
         // approaches and the cuts; the tight certificate is computed only when the
         // cheap pass finds no cut.
         let screen = report(&traj, f64::NEG_INFINITY, data.margin + SCREEN_BAND);
-        let below = |dips: &[StepDip]| -> Vec<StepDip> {
-            dips.iter()
-                .filter(|d| d.distance_m < floor)
-                .copied()
-                .collect()
-        };
-        let mut cuts = below(&screen.dips);
+        let mut cuts = dips_below(&screen.dips, floor);
         let mut clearance = screen.clone();
         if cuts.is_empty() || rounds > MAX_SAFETY_ROUNDS {
             clearance = report(&traj, floor, floor);
-            cuts = below(&clearance.dips);
+            cuts = dips_below(&clearance.dips, floor);
         }
         let bound_violations = traj.bound_violations(&data, BOUND_TOLERANCE);
         tracing::debug!(
@@ -851,24 +835,13 @@ pub(crate) fn samples_at_start(
         jerks: jerks.to_vec(),
         dts: dts.to_vec(),
     };
-    let screen = clearance_report_with(
+    let screen = traj.clearance(
         scene,
-        &traj.positions,
-        &traj.velocities,
-        &traj.accelerations,
-        &traj.jerks,
-        &traj.dts,
         clearance_samples,
         f64::NEG_INFINITY,
         data.margin + SCREEN_BAND,
     );
-    let floor = data.margin - CONTINUOUS_TOLERANCE;
-    let cuts: Vec<StepDip> = screen
-        .dips
-        .iter()
-        .filter(|d| d.distance_m < floor)
-        .copied()
-        .collect();
+    let cuts = dips_below(&screen.dips, data.margin - CONTINUOUS_TOLERANCE);
     // Only the pairs that cut the starting point: the stretches the previous plan
     // watched keep its samples (the caller carries them over).
     let hot: std::collections::BTreeSet<(usize, usize)> =
@@ -882,6 +855,14 @@ pub(crate) fn samples_at_start(
         .map(|d| (d.step, d.part.min(data.parts.len() - 1), d.obstacle))
         .collect();
     (interior, near)
+}
+
+/// The dips of a clearance report below `floor` (m): the cuts.
+fn dips_below(dips: &[StepDip], floor: f64) -> Vec<StepDip> {
+    dips.iter()
+        .filter(|d| d.distance_m < floor)
+        .copied()
+        .collect()
 }
 
 /// Factorizations and linear-algebra time summed over the solves of a plan.
@@ -1046,6 +1027,27 @@ impl Trajectory {
                 chord(&self.positions[k], &self.positions[k + 1]).max(chord(&quad[k], &quad[k + 1]))
             })
             .collect()
+    }
+
+    /// The exact clearance report of this motion (see [`clearance_report_with`]).
+    fn clearance(
+        &self,
+        scene: &Scene,
+        samples_per_step: usize,
+        refine_to: f64,
+        list_below: f64,
+    ) -> ClearanceReport {
+        clearance_report_with(
+            scene,
+            &self.positions,
+            &self.velocities,
+            &self.accelerations,
+            &self.jerks,
+            &self.dts,
+            samples_per_step,
+            refine_to,
+            list_below,
+        )
     }
 
     fn quad_positions(&self, scene: &Scene) -> Vec<[f64; 3]> {
