@@ -79,6 +79,24 @@ fn check_all<F: TestFn<3> + Magnitude>(f: &F, x: &[f64; 3]) -> Result<(), String
     Ok(())
 }
 
+/// `F = a + b` and its magnitude `|a| + |b|` from a type's `terms`.
+macro_rules! sum_of_terms {
+    ($ty:ident) => {
+        impl TestFn<3> for $ty {
+            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
+                let (a, b) = self.terms(x);
+                a + b
+            }
+        }
+        impl Magnitude for $ty {
+            fn magnitude(&self, x: &[f64; 3]) -> f64 {
+                let (a, b) = self.terms(x);
+                a.abs() + b.abs()
+            }
+        }
+    };
+}
+
 macro_rules! unary_case {
     ($test:ident, $ty:ident, $u:ident => $body:expr, $lo:expr, $hi:expr) => {
         struct $ty {
@@ -92,18 +110,7 @@ macro_rules! unary_case {
                 (p * (x[1] + 2.0), x[2] * p * p)
             }
         }
-        impl TestFn<3> for $ty {
-            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
-                let (a, b) = self.terms(x);
-                a + b
-            }
-        }
-        impl Magnitude for $ty {
-            fn magnitude(&self, x: &[f64; 3]) -> f64 {
-                let (a, b) = self.terms(x);
-                a.abs() + b.abs()
-            }
-        }
+        sum_of_terms!($ty);
         proptest! {
             #![proptest_config(ProptestConfig::with_cases(96))]
             #[test]
@@ -168,18 +175,7 @@ macro_rules! binary_case {
                 (p * (x[1] + 2.0), x[2] * p * p)
             }
         }
-        impl TestFn<3> for $ty {
-            fn eval<S: Scalar>(&self, x: &[S; 3]) -> S {
-                let (a, b) = self.terms(x);
-                a + b
-            }
-        }
-        impl Magnitude for $ty {
-            fn magnitude(&self, x: &[f64; 3]) -> f64 {
-                let (a, b) = self.terms(x);
-                a.abs() + b.abs()
-            }
-        }
+        sum_of_terms!($ty);
         proptest! {
             #![proptest_config(ProptestConfig::with_cases(96))]
             #[test]
