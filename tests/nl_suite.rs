@@ -5,80 +5,14 @@
 //! issue 3 asks: status solved or acceptable, violation ≤ 1e-6 (recomputed here
 //! from the returned point) and an objective at most 1 % above the best reference.
 
-use polyfly::solver::ampl::{read_nl_file, AmplProblem};
-use polyfly::solver::{NlpProblem, OutputSink, Settings, SolveResult, Solver};
+mod nl_grading;
+
+use nl_grading::{grade, reference, solve};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn data_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/nl")
-}
-
-fn reference(dir: &Path) -> serde_json::Map<String, Value> {
-    let text = std::fs::read_to_string(dir.join("reference.json")).unwrap();
-    serde_json::from_str::<Value>(&text)
-        .unwrap()
-        .as_object()
-        .unwrap()
-        .clone()
-}
-
-/// Solves a file with default settings; returns the result, the model objective
-/// and the largest bound violation of rows and columns at the returned point.
-fn solve(path: &Path) -> Result<(SolveResult, f64, f64), String> {
-    let model = read_nl_file(path).map_err(|e| e.to_string())?;
-    let problem = AmplProblem::new(&model).map_err(|e| e.to_string())?;
-    let mut settings = Settings::default();
-    settings.print_level = 0;
-    let mut solver = Solver::new(problem, settings).map_err(|e| e.to_string())?;
-    solver.set_output(OutputSink::None);
-    let r = solver.solve();
-    let p = solver.problem_mut();
-    let d = p.dims();
-    let (mut xl, mut xu, mut gl, mut gu) = (
-        vec![0.0; d.n],
-        vec![0.0; d.n],
-        vec![0.0; d.m],
-        vec![0.0; d.m],
-    );
-    p.bounds(&mut xl, &mut xu, &mut gl, &mut gu);
-    let mut g = vec![0.0; d.m];
-    p.eval_g(&r.x, &mut g).map_err(|e| e.to_string())?;
-    let f = p.eval_f(&r.x).map_err(|e| e.to_string())?;
-    let mut viol = 0.0f64;
-    for i in 0..d.m {
-        viol = viol.max(gl[i] - g[i]).max(g[i] - gu[i]);
-    }
-    for i in 0..d.n {
-        viol = viol.max(xl[i] - r.x[i]).max(r.x[i] - xu[i]);
-    }
-    let obj = p.model_objective(f);
-    Ok((r, obj, viol))
-}
-
-fn grade(name: &str, r: &SolveResult, obj: f64, viol: f64, entry: &Value) -> Result<(), String> {
-    if !r.status.is_success() {
-        return Err(format!(
-            "{name}: status {:?} after {} iterations (objective {obj})",
-            r.status, r.iterations
-        ));
-    }
-    let tol = entry["tol"].as_f64().unwrap();
-    let mut refs = vec![entry["f_ref"].as_f64().unwrap()];
-    if let Some(alt) = entry.get("f_alt").and_then(Value::as_array) {
-        refs.extend(alt.iter().filter_map(Value::as_f64));
-    }
-    if !refs.iter().any(|v| (obj - v).abs() <= tol) {
-        return Err(format!(
-            "{name}: objective {obj} is not within {tol} of {refs:?}"
-        ));
-    }
-    if let Some(mv) = entry.get("max_viol").and_then(Value::as_f64) {
-        if viol > mv {
-            return Err(format!("{name}: constraint violation {viol} > {mv}"));
-        }
-    }
-    Ok(())
 }
 
 #[test]
@@ -146,4 +80,47 @@ fn planner_maze_2_is_solved() {
 #[test]
 fn planner_maze_7_is_solved() {
     planner_case("maze_7");
+}
+
+/// Step letters of a solve of `name` with the option `soft_resto_pderror_reduction_factor`
+/// at `factor`, and whether it was solved to the reference.
+fn step_letters_with_soft_restoration(name: &str, factor: f64) -> (String, bool) {
+    use polyfly::solver::ampl::{read_nl_file, AmplProblem};
+    use polyfly::solver::{IterationRecord, OutputSink, Settings, Solver};
+    use std::cell::RefCell;
+    use std::ops::ControlFlow;
+    let dir = data_dir();
+    let model = read_nl_file(dir.join(format!("{name}.nl"))).unwrap();
+    let problem = AmplProblem::new(&model).unwrap();
+    let mut settings = Settings::default();
+    settings.print_level = 0;
+    settings.soft_resto_pderror_reduction_factor = factor;
+    let letters = RefCell::new(String::new());
+    let mut solver = Solver::new(problem, settings).unwrap();
+    solver.set_output(OutputSink::None);
+    solver.set_observer(|rec: &IterationRecord| {
+        letters.borrow_mut().push(rec.step_tag.letter());
+        ControlFlow::Continue(())
+    });
+    let r = solver.solve();
+    drop(solver);
+    (letters.into_inner(), r.status.is_success())
+}
+
+/// Ipopt's soft restoration phase (off by default, see the setting's documentation):
+/// on QBANDM the line search fails near the solution; with the soft phase the solver
+/// takes soft steps ('s', and 'S' when the filter accepts one) instead of the
+/// restoration phase ('R'), and still solves.
+#[test]
+fn soft_restoration_steps_stand_in_for_the_restoration_phase_when_enabled() {
+    let (off, off_ok) = step_letters_with_soft_restoration("mm_qbandm", 0.0);
+    let (on, on_ok) = step_letters_with_soft_restoration("mm_qbandm", 0.9999);
+    println!("off: {off}\non:  {on}");
+    assert!(off_ok && on_ok);
+    assert!(off.contains('R') && !off.contains('s'), "{off}");
+    assert!(on.contains('s') && on.contains('S'), "{on}");
+    assert!(
+        on.matches('R').count() < off.matches('R').count(),
+        "restoration phases with the soft phase: {on}"
+    );
 }

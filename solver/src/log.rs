@@ -25,6 +25,11 @@ pub enum StepTag {
     Restoration,
     /// Watchdog trial step.
     Watchdog,
+    /// Soft restoration step (reduces the primal-dual error; the filter did not
+    /// accept it).
+    SoftRestoration,
+    /// Soft restoration step that the filter accepted too (ends the soft phase).
+    SoftRestorationAccepted,
 }
 
 impl StepTag {
@@ -40,6 +45,8 @@ impl StepTag {
             StepTag::NoLineSearch => 'n',
             StepTag::Restoration => 'R',
             StepTag::Watchdog => 'w',
+            StepTag::SoftRestoration => 's',
+            StepTag::SoftRestorationAccepted => 'S',
         }
     }
 }

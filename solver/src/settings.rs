@@ -583,6 +583,18 @@ settings_table! {
     /// Successive iterations with a filter rejection that trigger a filter reset
     /// (see `max_filter_resets`).
     filter_reset_trigger: usize = 5, OptionRange::AtLeast(1.0), "Ipopt `filter_reset_trigger`";
+    /// Soft restoration phase (Ipopt's): when the line search finds no acceptable
+    /// step, a step along the search direction (primal and dual with one step size)
+    /// is accepted if it reduces the primal-dual error of the barrier problem to this
+    /// fraction of its value or less; only if that fails too does the restoration
+    /// phase start. 0 (the default here; Ipopt's is 0.9999) disables the soft phase:
+    /// measured with 0.9999 it changed 2 of the 65 visible `.nl` problems, both for
+    /// the worse (QBANDM 83 → 99 iterations, QBORE3D 174 → 176), one of the larger MM
+    /// set (QSCFXM2 329 → 334), and rescued no problem that the restoration phase
+    /// lost.
+    soft_resto_pderror_reduction_factor: f64 = 0.0, OptionRange::NonNegative, "Ipopt `soft_resto_pderror_reduction_factor` (default 0.9999 there)";
+    /// Successive soft restoration iterations before the restoration phase starts.
+    max_soft_resto_iters: usize = 10, OptionRange::Any, "Ipopt `max_soft_resto_iters`";
     /// Consecutive accepted steps shorter than the fraction-to-the-boundary step after
     /// which the watchdog starts (0 disables): full steps are then taken without the
     /// filter, and if none of the next `watchdog_trial_iter_max` is acceptable to the

@@ -88,11 +88,16 @@ struct SolveArgs {
 
 #[derive(Debug, Subcommand)]
 enum Sub {
-    /// Solve every .nl file of DIR with polyfly (and Ipopt, in a build with the `ipopt`
-    /// feature) and print a Markdown table.
+    /// Solve every .nl (or .nl.gz) file of DIR with polyfly (and Ipopt, in a build
+    /// with the `ipopt` feature) and print a Markdown table; with a DIR/reference.json
+    /// (the test sets' format), every run is graded against it as well.
     Compare {
         /// The directory of .nl files.
         dir: String,
+        /// Wall-clock limit per problem and solver, in seconds (polyfly's
+        /// `max_wall_time`, Ipopt's `max_cpu_time`).
+        #[arg(long, value_name = "SECONDS")]
+        time_limit: Option<f64>,
         /// Solver options `KEY=VALUE` (or `KEY VALUE`) for every file.
         #[arg(value_name = "KEY=VALUE")]
         options: Vec<String>,
@@ -383,7 +388,7 @@ fn run_file(
     let mut problem = build_problem(&model, path, &mut opts)?;
     // AMPL's optional name files STUB.col and STUB.row, for the solver's messages.
     let names = |ext: &str| -> Vec<String> {
-        std::fs::read_to_string(path.with_extension(ext))
+        std::fs::read_to_string(stub_with_extension(path, ext))
             .map(|t| t.lines().map(str::to_string).collect())
             .unwrap_or_default()
     };
@@ -396,11 +401,33 @@ fn run_file(
     Ok((model, s))
 }
 
-fn problem_name(path: &Path, model: &NlModel) -> String {
-    let stem = path
-        .file_stem()
+/// The file name without `.nl` or `.nl.gz` (AMPL's stub).
+fn stub_name(path: &Path) -> String {
+    let name = path
+        .file_name()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_default();
+    for suffix in [".nl.gz", ".nl"] {
+        if let Some(stem) = name.strip_suffix(suffix) {
+            return stem.to_string();
+        }
+    }
+    name
+}
+
+/// `STUB.ext` beside the `.nl` (or `.nl.gz`) file.
+fn stub_with_extension(path: &Path, ext: &str) -> PathBuf {
+    path.with_file_name(format!("{}.{ext}", stub_name(path)))
+}
+
+/// Whether `path` names an `.nl` file, plain or gzip-compressed.
+fn is_nl_file(path: &Path) -> bool {
+    let name = path.to_string_lossy();
+    name.ends_with(".nl") || name.ends_with(".nl.gz")
+}
+
+fn problem_name(path: &Path, model: &NlModel) -> String {
+    let stem = stub_name(path);
     if stem.is_empty() {
         model.header.problem_name.clone().unwrap_or_default()
     } else {
@@ -429,9 +456,7 @@ fn summary_json(s: &RunSummary) -> serde_json::Value {
 }
 
 fn sol_path(path: &Path) -> PathBuf {
-    let mut p = path.to_path_buf();
-    p.set_extension("sol");
-    p
+    stub_with_extension(path, "sol")
 }
 
 fn solve_command(args: &SolveArgs) -> Result<u8, Fail> {
@@ -439,8 +464,13 @@ fn solve_command(args: &SolveArgs) -> Result<u8, Fail> {
     let rest = &args.options;
     let stub = args.stub.as_deref().ok_or_else(|| usage("missing STUB"))?;
     let mut path = PathBuf::from(stub);
-    if !path.exists() && path.extension().is_none_or(|e| e != "nl") {
+    if !path.exists() && !is_nl_file(&path) {
+        // AMPL's stub: STUB.nl, or the compressed STUB.nl.gz
         path = PathBuf::from(format!("{stub}.nl"));
+        let gz = PathBuf::from(format!("{stub}.nl.gz"));
+        if !path.exists() && gz.exists() {
+            path = gz;
+        }
     }
     let opts = collect_options(rest)?;
     let (model, s) = run_file(&path, which, &opts, json)?;
@@ -492,8 +522,55 @@ fn geometric_mean(v: &[f64], shift: f64) -> f64 {
     (v.iter().map(|x| (x + shift).ln()).sum::<f64>() / v.len() as f64).exp() - shift
 }
 
-fn compare_command(dir: &str, options: &[String]) -> Result<u8, Fail> {
+/// The grading rule of the test sets' `reference.json` (tests/data/nl/README.md): a
+/// success status, |objective − v| ≤ tol for v = f_ref or any f_alt, and the
+/// constraint violation ≤ max_viol where given.
+fn graded_solved(s: &RunSummary, entry: &serde_json::Value) -> bool {
+    let Some(tol) = entry.get("tol").and_then(serde_json::Value::as_f64) else {
+        return false;
+    };
+    let mut refs: Vec<f64> = entry
+        .get("f_ref")
+        .and_then(serde_json::Value::as_f64)
+        .into_iter()
+        .collect();
+    if let Some(alt) = entry.get("f_alt").and_then(serde_json::Value::as_array) {
+        refs.extend(alt.iter().filter_map(serde_json::Value::as_f64));
+    }
+    let viol_ok = entry
+        .get("max_viol")
+        .and_then(serde_json::Value::as_f64)
+        .is_none_or(|mv| s.constraint_violation <= mv);
+    s.outcome.is_success() && viol_ok && refs.iter().any(|v| (s.objective - v).abs() <= tol)
+}
+
+/// DIR/reference.json, if there is one (an error if it exists but is unreadable).
+fn read_reference(dir: &str) -> Result<Option<serde_json::Map<String, serde_json::Value>>, Fail> {
+    let path = Path::new(dir).join("reference.json");
+    if !path.exists() {
+        return Ok(None);
+    }
+    let fail = |e: String| Fail {
+        code: 1,
+        message: format!("polyfly-nlp: {}: {e}", path.display()),
+    };
+    let text = std::fs::read_to_string(&path).map_err(|e| fail(e.to_string()))?;
+    match serde_json::from_str::<serde_json::Value>(&text).map_err(|e| fail(e.to_string()))? {
+        serde_json::Value::Object(map) => Ok(Some(map)),
+        _ => Err(fail("not a JSON object".into())),
+    }
+}
+
+fn compare_command(dir: &str, time_limit: Option<f64>, options: &[String]) -> Result<u8, Fail> {
     let opts = collect_options(options)?;
+    if let Some(t) = time_limit {
+        if !(t > 0.0 && t.is_finite()) {
+            return Err(usage(&format!(
+                "--time-limit {t}: must be a positive number of seconds"
+            )));
+        }
+    }
+    let reference = read_reference(dir)?;
     // Check the options once, before any problem runs: a bad option is an error of
     // the command, not a row of "error" cells (objno is the driver's, not the solver's).
     let solver_opts: Vec<(String, String)> =
@@ -505,7 +582,7 @@ fn compare_command(dir: &str, options: &[String]) -> Result<u8, Fail> {
             message: format!("polyfly-nlp: cannot read {dir}: {e}"),
         })?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "nl"))
+        .filter(|p| is_nl_file(p))
         .collect();
     files.sort();
     let solvers: Vec<Which> = if cfg!(feature = "ipopt") {
@@ -516,58 +593,100 @@ fn compare_command(dir: &str, options: &[String]) -> Result<u8, Fail> {
     if !cfg!(feature = "ipopt") {
         eprintln!("note: built without the `ipopt` feature; only polyfly runs");
     }
+    let graded = reference.is_some();
     print!("| problem |");
     for w in &solvers {
         print!(
             " {0} status | {0} objective | {0} iter | {0} time s |",
             w.name()
         );
+        if graded {
+            print!(" {} graded |", w.name());
+        }
     }
     println!();
     print!("|---|");
     for _ in &solvers {
         print!("---|---|---|---|");
+        if graded {
+            print!("---|");
+        }
     }
     println!();
+    // the time limit in each solver's own option
+    let solver_options: Vec<Vec<(String, String)>> = solvers
+        .iter()
+        .map(|w| {
+            let mut o = opts.clone();
+            if let Some(t) = time_limit {
+                let key = match w {
+                    Which::Polyfly => "max_wall_time",
+                    Which::Ipopt => "max_cpu_time",
+                };
+                o.push((key.into(), t.to_string()));
+            }
+            o
+        })
+        .collect();
     let mut success = vec![0usize; solvers.len()];
     let mut ratios_it = Vec::new();
     let mut ratios_t = Vec::new();
     for f in &files {
-        let name = f
-            .file_stem()
-            .map(|s| s.to_string_lossy().to_string())
-            .unwrap_or_default();
+        let name = stub_name(f);
+        let entry = reference.as_ref().and_then(|r| r.get(&name));
         print!("| {name} |");
         let mut runs = Vec::new();
         for (k, &w) in solvers.iter().enumerate() {
-            match run_file(f, w, &opts, true) {
+            match run_file(f, w, &solver_options[k], true) {
                 Ok((_, s)) => {
-                    if s.outcome.is_success() {
+                    // solved: graded against the reference where there is one
+                    let solved = match (graded, entry) {
+                        (true, Some(e)) => graded_solved(&s, e),
+                        (true, None) => false,
+                        (false, _) => s.outcome.is_success(),
+                    };
+                    if solved {
                         success[k] += 1;
                     }
                     print!(
                         " {} | {:.8e} | {} | {:.4} |",
                         s.status, s.objective, s.iterations, s.solve_time_s
                     );
-                    runs.push(Some(s));
+                    if graded {
+                        let cell = match entry {
+                            Some(_) if solved => "yes",
+                            Some(_) => "**no**",
+                            None => "no reference",
+                        };
+                        print!(" {cell} |");
+                    }
+                    runs.push(Some((s, solved)));
                 }
                 Err(e) => {
                     print!(" error: {} | | | |", e.message.lines().next().unwrap_or(""));
+                    if graded {
+                        print!(" **no** |");
+                    }
                     runs.push(None);
                 }
             }
         }
         println!();
-        if let [Some(a), Some(b)] = runs.as_slice() {
-            if a.outcome.is_success() && b.outcome.is_success() {
+        if let [Some((a, a_ok)), Some((b, b_ok))] = runs.as_slice() {
+            if *a_ok && *b_ok {
                 ratios_it.push((a.iterations.max(1) as f64, b.iterations.max(1) as f64));
                 ratios_t.push((a.solve_time_s, b.solve_time_s));
             }
         }
     }
     println!();
+    let rule = if graded {
+        "solved by the grading rule of reference.json"
+    } else {
+        "solved or acceptable"
+    };
     for (k, w) in solvers.iter().enumerate() {
-        println!("{}: {} of {} solved", w.name(), success[k], files.len());
+        println!("{}: {} of {} {rule}", w.name(), success[k], files.len());
     }
     if !ratios_it.is_empty() {
         let gi_a = geometric_mean(&ratios_it.iter().map(|r| r.0).collect::<Vec<_>>(), 0.0);
@@ -607,7 +726,11 @@ fn main() -> ExitCode {
         }
     };
     let result = match &cli.command {
-        Some(Sub::Compare { dir, options }) => compare_command(dir, options),
+        Some(Sub::Compare {
+            dir,
+            time_limit,
+            options,
+        }) => compare_command(dir, *time_limit, options),
         Some(Sub::Convert {
             input,
             output,

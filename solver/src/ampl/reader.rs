@@ -150,14 +150,44 @@ impl NlModel {
     }
 }
 
-/// Reads an `.nl` file from disk.
+/// Reads an `.nl` file from disk, text or binary, plain or gzip-compressed (`.nl.gz`,
+/// recognised by its magic bytes).
 pub fn read_nl_file(path: impl AsRef<std::path::Path>) -> Result<NlModel, NlError> {
     let path = path.as_ref();
-    let data = std::fs::read(path).map_err(|source| NlError::Io {
+    let io_error = |source| NlError::Io {
         path: path.display().to_string(),
         source,
-    })?;
+    };
+    let data = std::fs::read(path).map_err(io_error)?;
+    if is_gzip(&data) {
+        return parse_nl(&gunzip(&data).map_err(io_error)?);
+    }
     parse_nl(&data)
+}
+
+/// Largest decompressed size of a gzip-compressed `.nl` file (a guard against a
+/// corrupt or hostile stream).
+const MAX_GUNZIPPED_BYTES: u64 = 1 << 32;
+
+/// Whether `data` starts with the gzip magic bytes (an `.nl.gz` file).
+fn is_gzip(data: &[u8]) -> bool {
+    data.starts_with(&[0x1f, 0x8b])
+}
+
+/// The decompressed bytes of a gzip stream (all members, as `gunzip` does).
+fn gunzip(data: &[u8]) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let mut out = Vec::with_capacity(4 * data.len());
+    flate2::read::MultiGzDecoder::new(data)
+        .take(MAX_GUNZIPPED_BYTES + 1)
+        .read_to_end(&mut out)?;
+    if out.len() as u64 > MAX_GUNZIPPED_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("gzip stream decompresses to more than {MAX_GUNZIPPED_BYTES} bytes"),
+        ));
+    }
+    Ok(out)
 }
 
 /// Parses the bytes of an `.nl` file (text or binary).

@@ -73,12 +73,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         self.best.error = f64::INFINITY;
         self.dir.size_bound_steps(st);
         self.kkt.sigma.iter_mut().for_each(|v| *v = 0.0);
-        self.kkt.delta_w_last = 0.0;
-        self.kkt.perturbed_streak = 0;
-        self.kkt.decrease_hold = 0;
-        self.kkt.decrease_backoff = 0;
-        self.kkt.probe_wait = 0;
-        self.kkt.probe_gap = 0;
+        self.kkt.forget_corrections();
         self.cur.iterate.w[..n].copy_from_slice(&x);
         // first evaluation
         let ok = self.nlp.f(&x).and_then(|f| {
@@ -137,6 +132,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         self.ls.last_rejection_by_filter = false;
         self.ls.successive_filter_rejections = 0;
         self.ls.filter_resets = 0;
+        self.ls.soft.active = false;
+        self.ls.soft.iterations = 0;
         self.out.last_record = super::state::empty_record();
         self.out.history.clear();
         self.barrier.adaptive = Default::default();

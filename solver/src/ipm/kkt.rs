@@ -94,6 +94,17 @@ pub(crate) struct Kkt {
     pub probe_gap: usize,
     /// δc used in the factorization.
     pub delta_c: f64,
+    /// Whether the factorization's δc is raised to Ipopt's singular-matrix value
+    /// `δ̄c μ^κc` for the rest of the solve: set when a wrong inertia at δw = 0 turned
+    /// out to be round-off (the same matrix with the larger δc had the right one).
+    pub delta_c_raised: bool,
+    /// μ of the last raise of δc that did not fix the inertia (the wrong inertia was
+    /// the Hessian's): not tried again before μ changes.
+    pub delta_c_raise_failed_mu: f64,
+    /// Raises of δc that did not fix the inertia in this solve; after
+    /// [`MAX_DELTA_C_RAISE_FAILURES`] the problem's wrong inertia is taken to be the
+    /// Hessian's (a nonconvex problem) and no raise is tried again.
+    pub delta_c_raise_failures: usize,
     /// δc of the refinement target.
     pub delta_c_target: f64,
     pub time: Duration,
@@ -185,6 +196,9 @@ impl Kkt {
             probe_wait: 0,
             probe_gap: 0,
             delta_c: settings.jacobian_regularization_value,
+            delta_c_raised: false,
+            delta_c_raise_failed_mu: f64::NAN,
+            delta_c_raise_failures: 0,
             delta_c_target: 0.0,
             time: Duration::ZERO,
             n_factorizations: 0,
@@ -333,7 +347,7 @@ impl Kkt {
     ) -> Result<(), StepFailure> {
         self.factored = false;
         self.delta_w = 0.0;
-        self.delta_c = factorization_delta_c(mu, settings);
+        self.delta_c = factorization_delta_c(mu, settings, self.delta_c_raised);
         self.delta_c_target = 0.0;
         let mut singular_seen = false;
         let skip_after = settings.perturbed_iters_skip_unperturbed;
@@ -349,6 +363,7 @@ impl Kkt {
         }
         let probed = in_streak && self.delta_w == 0.0;
         let before = self.n_factorizations;
+        let mut raise_trial = false;
         let r = (|| loop {
             let inertia = self
                 .factor_once(st, Some(hess), jac)
@@ -356,6 +371,20 @@ impl Kkt {
             if self.is_correct(&inertia) {
                 self.accept_inertia(settings);
                 return Ok(());
+            }
+            if raise_trial {
+                // the raise did not fix it: the wrong inertia is the Hessian's
+                raise_trial = false;
+                self.delta_c_raised = false;
+                self.delta_c_raise_failed_mu = mu;
+                self.delta_c_raise_failures += 1;
+                self.delta_c = factorization_delta_c(mu, settings, false);
+            } else if self.delta_w == 0.0
+                && inertia.zero == 0
+                && self.try_raised_delta_c(mu, settings)
+            {
+                raise_trial = true;
+                continue;
             }
             self.after_failed_trial(&inertia, &mut singular_seen, mu, settings)?;
         })();
@@ -368,6 +397,48 @@ impl Kkt {
             self.probe_wait = self.probe_gap;
         }
         r
+    }
+
+    /// Forgets what earlier inertia corrections learned (δw_last, the streaks and
+    /// holds, the raised δc): the state of the first iteration of a solve.
+    pub(crate) fn forget_corrections(&mut self) {
+        self.delta_w_last = 0.0;
+        self.perturbed_streak = 0;
+        self.decrease_hold = 0;
+        self.decrease_backoff = 0;
+        self.probe_wait = 0;
+        self.probe_gap = 0;
+        self.delta_c_raised = false;
+        self.delta_c_raise_failed_mu = f64::NAN;
+        self.delta_c_raise_failures = 0;
+    }
+
+    /// Wrong inertia at δw = 0: with δc as small as `1e-8 √μ` the unpivoted LDLᵀ of
+    /// a quasi-definite matrix can miscount pivot signs by round-off (seen near
+    /// convergence on convex QPs: 9–15 of 5000 pivots at μ = 2.5e-9), and a δw > 0
+    /// taken for that bends every later step. So the first such failure at each μ
+    /// refactors with δc raised to Ipopt's `δ̄c μ^κc` (`true`: try again); if the
+    /// inertia is right then, the raise stays for the rest of the solve; after
+    /// [`MAX_DELTA_C_RAISE_FAILURES`] raises that did not help, none is tried again. The
+    /// refinement target keeps its own δc, so the raise only changes how well the
+    /// factorization preconditions the refined solve.
+    fn try_raised_delta_c(&mut self, mu: f64, settings: &Settings) -> bool {
+        if self.delta_c_raised {
+            // a raise that stopped working: the wrong inertia is the Hessian's
+            return false;
+        }
+        if self.delta_c_raise_failed_mu == mu
+            || self.delta_c_raise_failures >= MAX_DELTA_C_RAISE_FAILURES
+        {
+            return false;
+        }
+        let raised = factorization_delta_c(mu, settings, true);
+        if raised <= self.delta_c {
+            return false;
+        }
+        self.delta_c = raised;
+        self.delta_c_raised = true;
+        true
     }
 
     /// The first nonzero δw of an iteration: `κw⁻ · δw_last` (Algorithm IC), or
@@ -568,6 +639,11 @@ impl Kkt {
     }
 }
 
+/// Raises of the factorization's δc that may fail in one solve before no more are
+/// tried (see [`Kkt::delta_c_raise_failures`]): on the planner NLP every raise fails
+/// (its wrong inertia is negative curvature), and each costs a factorization.
+const MAX_DELTA_C_RAISE_FAILURES: usize = 2;
+
 /// The next δw of Algorithm IC after a trial with `dw` failed: the first
 /// perturbation (or `κw⁻ · δw_last`) after `δw = 0`, then growth by `κw⁺` (`κ̄w⁺`
 /// while no earlier perturbation is known or the trial is far above it).
@@ -588,6 +664,17 @@ fn next_delta_w(dw: f64, dw_last: f64, settings: &Settings) -> f64 {
 /// δc kept in every factorization. Its bias on the step is δc·dy, so it shrinks with
 /// μ (a fixed 1e-8 leaves a constraint-violation floor near `tol` on problems with
 /// redundant equality rows), but stays large enough for faer's unpivoted LDLᵀ.
-fn factorization_delta_c(mu: f64, settings: &Settings) -> f64 {
-    (settings.jacobian_regularization_value * mu.min(1.0).sqrt()).max(1e-16)
+///
+/// `raised`: at least Ipopt's δc for a singular matrix, `δ̄c μ^κc` (see
+/// [`Kkt::delta_c_raised`]).
+fn factorization_delta_c(mu: f64, settings: &Settings, raised: bool) -> f64 {
+    let base = (settings.jacobian_regularization_value * mu.min(1.0).sqrt()).max(1e-16);
+    if raised {
+        base.max(
+            settings.jacobian_regularization_value
+                * mu.powf(settings.jacobian_regularization_exponent),
+        )
+    } else {
+        base
+    }
 }

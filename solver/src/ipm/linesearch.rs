@@ -211,7 +211,93 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if self.ls.watchdog.active {
             return self.watchdog_step(&r, alpha_max, alpha_z);
         }
+        if self.ls.soft.active {
+            return self.soft_restoration_iteration(&r, alpha_max, alpha_z);
+        }
         self.backtrack(&r, alpha_max, alpha_z, false)
+    }
+
+    /// No acceptable step along the direction: the soft restoration phase starts
+    /// (outside the restoration phase, if enabled) and tries its first step; if that
+    /// fails, the restoration phase.
+    fn line_search_failed(
+        &mut self,
+        r: &StepReference,
+        alpha_max: f64,
+        alpha_z: f64,
+    ) -> LineSearchOutcome {
+        if self.settings.soft_resto_pderror_reduction_factor > 0.0
+            && self.settings.max_soft_resto_iters > 0
+            && !self.role.is_restoration
+            && !self.ls.soft.active
+        {
+            self.ls.soft.active = true;
+            self.ls.soft.iterations = 0;
+            return self.soft_restoration_iteration(r, alpha_max, alpha_z);
+        }
+        self.ls.soft.active = false;
+        LineSearchOutcome::NeedRestoration
+    }
+
+    /// One iteration of the soft restoration phase: a soft step, or the restoration
+    /// phase when it fails or the phase has used its `max_soft_resto_iters`.
+    fn soft_restoration_iteration(
+        &mut self,
+        r: &StepReference,
+        alpha_max: f64,
+        alpha_z: f64,
+    ) -> LineSearchOutcome {
+        self.ls.soft.iterations += 1;
+        if self.ls.soft.iterations > self.settings.max_soft_resto_iters
+            || !self.soft_restoration_step(r, alpha_max, alpha_z)
+        {
+            self.ls.soft.active = false;
+            return LineSearchOutcome::NeedRestoration;
+        }
+        LineSearchOutcome::Accepted
+    }
+
+    /// The soft restoration step: primal and all multipliers move by one step size,
+    /// the smaller of the two fraction-to-the-boundary steps. Accepted (and the
+    /// phase ended) if the filter accepts the trial point; otherwise accepted if the
+    /// primal-dual error of the barrier problem falls to
+    /// `soft_resto_pderror_reduction_factor` times its value or less, and undone if
+    /// not. `false`: not accepted, the current point is unchanged.
+    fn soft_restoration_step(&mut self, r: &StepReference, alpha_max: f64, alpha_z: f64) -> bool {
+        let alpha = alpha_max.min(alpha_z);
+        let mu = self.barrier.mu;
+        let before = self.primal_dual_error(mu);
+        self.set_trial(alpha, false);
+        if !self.evaluate_trial() {
+            return false;
+        }
+        let theta_t = one_norm(&self.trial.c);
+        let phi_t = barrier_value(
+            &self.st,
+            &self.trial.iterate.w,
+            self.trial.f,
+            mu,
+            self.settings.kappa_d,
+        );
+        if let Some(f_type) = self.trial_acceptable(alpha, theta_t, phi_t, r) {
+            self.ls.soft.active = false;
+            self.ls.shortened_count = 0;
+            let tag = StepTag::SoftRestorationAccepted;
+            self.accept_trial(alpha, alpha, f_type, false, tag, 1, r);
+            return true;
+        }
+        // provisional: the error is measured at the new point, with its derivatives
+        self.ls.soft.saved.assign(&self.cur);
+        let tag = StepTag::SoftRestoration;
+        self.accept_trial(alpha, alpha, true, false, tag, 1, r);
+        let reduced = self.evaluate_derivatives_at_current().is_ok()
+            && self.primal_dual_error(mu)
+                <= self.settings.soft_resto_pderror_reduction_factor * before;
+        if !reduced {
+            std::mem::swap(&mut self.cur, &mut self.ls.soft.saved);
+            self.nlp.invalidate();
+        }
+        reduced
     }
 
     /// The backtracking loop from `α_max` (or from its first reduction if
@@ -234,7 +320,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let mut trials: u32 = u32::from(skip_first);
         loop {
             if alpha < alpha_min || alpha < 1e-300 {
-                return LineSearchOutcome::NeedRestoration;
+                return self.line_search_failed(r, alpha_max, alpha_z);
             }
             // the trial point
             trials += 1;

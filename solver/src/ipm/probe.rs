@@ -430,12 +430,7 @@ impl<P: NlpProblem> KktProbe<P> {
     pub fn factor_with_inertia_correction(&mut self) -> Result<InertiaCorrection, ProbeError> {
         let s = &mut self.solver;
         compute_sigma(&s.st, &s.cur.iterate, &mut s.kkt.sigma);
-        s.kkt.delta_w_last = 0.0;
-        s.kkt.perturbed_streak = 0;
-        s.kkt.decrease_hold = 0;
-        s.kkt.decrease_backoff = 0;
-        s.kkt.probe_wait = 0;
-        s.kkt.probe_gap = 0;
+        s.kkt.forget_corrections();
         let before = s.kkt.n_factorizations;
         s.kkt
             .factor_with_inertia_correction(

@@ -58,6 +58,26 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         }
     }
 
+    /// The primal-dual error of the barrier problem at the current iterate (the
+    /// soft restoration phase's measure): the mean absolute entry of ∇_w L, of c and
+    /// of XZe − μe, summed over the three parts that exist.
+    pub(crate) fn primal_dual_error(&mut self, mu: f64) -> f64 {
+        self.lagrangian_gradient();
+        let st = &self.st;
+        let w = &self.cur.iterate.w;
+        let mut compl = 0.0;
+        for (k, &i) in st.lower.iter().enumerate() {
+            compl += ((w[i] - st.w_l[i]) * self.cur.iterate.zl[k] - mu).abs();
+        }
+        for (k, &i) in st.upper.iter().enumerate() {
+            compl += ((st.w_u[i] - w[i]) * self.cur.iterate.zu[k] - mu).abs();
+        }
+        let mean = |sum: f64, count: usize| if count > 0 { sum / count as f64 } else { 0.0 };
+        mean(one_norm(&self.work.lagrangian_gradient), st.nw)
+            + mean(one_norm(&self.cur.c), st.m)
+            + mean(compl, st.lower.len() + st.upper.len())
+    }
+
     /// Fills `self.res` for the current iterate.
     pub(crate) fn compute_residuals(&mut self) {
         self.lagrangian_gradient();

@@ -219,6 +219,20 @@ pub(crate) struct Watchdog {
     pub trials: usize,
 }
 
+/// Ipopt's soft restoration phase: after a failed line search, steps along the
+/// search direction are accepted while they reduce the primal-dual error of the
+/// barrier problem, for at most `max_soft_resto_iters` iterations; a step that the
+/// filter accepts as well ends the phase.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct SoftRestoration {
+    /// Whether the phase is running.
+    pub active: bool,
+    /// Soft steps taken in this phase.
+    pub iterations: usize,
+    /// The point a rejected soft step returns to (kept allocated between uses).
+    pub saved: Point,
+}
+
 /// Data of the current point that every trial point is compared with.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct StepReference {
@@ -256,6 +270,8 @@ pub(crate) struct LineSearchState {
     pub successive_filter_rejections: usize,
     /// Filter resets so far (`max_filter_resets`).
     pub filter_resets: usize,
+    /// The soft restoration phase.
+    pub soft: SoftRestoration,
 }
 
 /// The iterate with the smallest optimality error so far.
