@@ -13,6 +13,12 @@ use thiserror::Error;
 use polyfly_planner::plan::{prepare_nlp, solve_prepared, Plan, PlanError, PlanOptions};
 use polyfly_planner::scene::Scene;
 
+/// What `polyfly plan`, `polyfly bench` and the Python package say for `--solver
+/// ipopt` in a build without the feature.
+pub const IPOPT_UNAVAILABLE: &str = "--solver ipopt needs a polyfly built with the cargo feature \
+`ipopt` (cargo build --release --features ipopt; Ipopt is a C library, left out of the \
+default pure-Rust build); this build has only --solver polyfly";
+
 /// Which NLP solver plans.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum SolverBackend {

@@ -13,3 +13,6 @@ pub use polyfly_solver as solver;
 pub use polyfly_viz as viz;
 
 pub mod backend;
+pub mod benchmark;
+pub mod nl_run;
+pub mod plan_run;

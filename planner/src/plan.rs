@@ -181,6 +181,19 @@ impl PlanStatus {
             PlanStatus::NumericalError => "numerical_error",
         }
     }
+    /// Every status, in declaration order.
+    pub const ALL: [PlanStatus; 6] = [
+        PlanStatus::Solved,
+        PlanStatus::Acceptable,
+        PlanStatus::MaxIterations,
+        PlanStatus::TimeLimit,
+        PlanStatus::Infeasible,
+        PlanStatus::NumericalError,
+    ];
+    /// The status of its command-line spelling ([`PlanStatus::as_str`]).
+    pub fn parse(s: &str) -> Option<PlanStatus> {
+        PlanStatus::ALL.into_iter().find(|p| p.as_str() == s)
+    }
     /// `solved` or `acceptable`.
     pub fn is_success(self) -> bool {
         matches!(self, PlanStatus::Solved | PlanStatus::Acceptable)

@@ -34,6 +34,44 @@ pub enum SolveStatus {
 }
 
 impl SolveStatus {
+    /// Every status, in declaration order.
+    pub const ALL: [SolveStatus; 11] = [
+        SolveStatus::Solved,
+        SolveStatus::SolvedToAcceptableLevel,
+        SolveStatus::MaxIterations,
+        SolveStatus::MaxWallTime,
+        SolveStatus::UserRequestedStop,
+        SolveStatus::LocalInfeasibility,
+        SolveStatus::DivergingIterates,
+        SolveStatus::SearchDirectionTooSmall,
+        SolveStatus::RestorationFailed,
+        SolveStatus::ErrorInStepComputation,
+        SolveStatus::EvaluationError,
+    ];
+
+    /// The variant's name (`Solved`, `MaxIterations`, ...), stable for serialising a
+    /// status; [`SolveStatus::from_name`] reads it back.
+    pub fn name(self) -> &'static str {
+        match self {
+            SolveStatus::Solved => "Solved",
+            SolveStatus::SolvedToAcceptableLevel => "SolvedToAcceptableLevel",
+            SolveStatus::MaxIterations => "MaxIterations",
+            SolveStatus::MaxWallTime => "MaxWallTime",
+            SolveStatus::UserRequestedStop => "UserRequestedStop",
+            SolveStatus::LocalInfeasibility => "LocalInfeasibility",
+            SolveStatus::DivergingIterates => "DivergingIterates",
+            SolveStatus::SearchDirectionTooSmall => "SearchDirectionTooSmall",
+            SolveStatus::RestorationFailed => "RestorationFailed",
+            SolveStatus::ErrorInStepComputation => "ErrorInStepComputation",
+            SolveStatus::EvaluationError => "EvaluationError",
+        }
+    }
+
+    /// The status of a [`SolveStatus::name`].
+    pub fn from_name(name: &str) -> Option<SolveStatus> {
+        SolveStatus::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// `Solved` or `SolvedToAcceptableLevel`.
     pub fn is_success(self) -> bool {
         matches!(
@@ -129,4 +167,18 @@ pub enum SetupError {
     /// The linear solver rejected the KKT pattern.
     #[error("KKT analysis failed: {0}")]
     LinearSolver(String),
+}
+
+#[cfg(test)]
+mod name_tests {
+    use super::SolveStatus;
+
+    #[test]
+    fn every_status_name_reads_back() {
+        for s in SolveStatus::ALL {
+            assert_eq!(SolveStatus::from_name(s.name()), Some(s));
+            assert_eq!(s.name(), format!("{s:?}"));
+        }
+        assert_eq!(SolveStatus::from_name("solved"), None);
+    }
 }

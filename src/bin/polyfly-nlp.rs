@@ -23,21 +23,14 @@
 //! not a flag.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use polyfly::solver::ampl::sol::{Outcome, SolFile};
-use polyfly::solver::ampl::{read_nl_file, write_nl, AmplProblem, NlFormat, NlModel};
-use polyfly::solver::{OutputSink, Settings, SolveStatus, Solver};
+use polyfly::nl_run::{
+    collect_options, load, run_file, settings_from_options, summary_json, usage, write_sol, Fail,
+    Which,
+};
+use polyfly::solver::ampl::{write_nl, NlFormat};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Instant;
-
-const USAGE: &str = "usage:
-  polyfly-nlp STUB[.nl] [-AMPL] [--json] [--solver polyfly|ipopt] [--no-sol] [KEY=VALUE ...]
-  polyfly-nlp compare DIR [KEY=VALUE ...]
-  polyfly-nlp convert IN.nl OUT.nl (--text | --binary)
-options: Ipopt's names (tol, max_iter, print_level, mu_strategy, acceptable_tol, max_wall_time, ...)
-  and linear_solver=cached-ldl|faer-auto|faer-simplicial|faer-supernodal|dense;
-also read from the environment variable polyfly_nlp_options; objno=K picks objective K (1-based).";
 
 /// The `polyfly` interior-point solver as an AMPL solver: reads STUB.nl, solves it and
 /// writes STUB.sol.
@@ -79,8 +72,8 @@ struct SolveArgs {
     #[arg(long)]
     json: bool,
     /// The solver (ipopt only in a build with the cargo feature `ipopt`).
-    #[arg(long, value_enum, default_value_t = Which::Polyfly)]
-    solver: Which,
+    #[arg(long, value_enum, default_value_t = WhichArg::Polyfly)]
+    solver: WhichArg,
     /// Do not write STUB.sol.
     #[arg(long)]
     no_sol: bool,
@@ -114,328 +107,24 @@ enum Sub {
 
 /// Which solver runs the problem.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-enum Which {
+enum WhichArg {
     /// The workspace's interior-point solver.
     Polyfly,
     /// Ipopt (MUMPS), in a build with the cargo feature `ipopt`.
     Ipopt,
 }
 
-impl Which {
-    fn name(self) -> &'static str {
+impl WhichArg {
+    fn which(self) -> Which {
         match self {
-            Which::Polyfly => "polyfly",
-            Which::Ipopt => "ipopt",
+            WhichArg::Polyfly => Which::Polyfly,
+            WhichArg::Ipopt => Which::Ipopt,
         }
     }
-}
-
-/// A failure with its exit code.
-struct Fail {
-    code: u8,
-    message: String,
-}
-
-fn usage(message: impl Into<String>) -> Fail {
-    Fail {
-        code: 2,
-        message: format!("{}\n{USAGE}", message.into()),
-    }
-}
-
-/// What a solve produced, whichever solver ran it.
-struct RunSummary {
-    problem: String,
-    solver: Which,
-    outcome: Outcome,
-    status: &'static str,
-    objective: f64,
-    iterations: usize,
-    solve_time_s: f64,
-    constraint_violation: f64,
-    dual_infeasibility: f64,
-    x: Vec<f64>,
-    duals: Vec<f64>,
-}
-
-/// Splits option words into `(key, value)` pairs: `key=value`, or `key value`.
-fn option_pairs(words: &[String]) -> Result<Vec<(String, String)>, Fail> {
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < words.len() {
-        let w = &words[i];
-        if let Some((k, v)) = w.split_once('=') {
-            if k.is_empty() {
-                return Err(usage(format!("option {w:?} has no name")));
-            }
-            out.push((k.to_string(), v.to_string()));
-            i += 1;
-        } else if i + 1 < words.len() {
-            out.push((w.clone(), words[i + 1].clone()));
-            i += 2;
-        } else {
-            return Err(usage(format!("option {w:?} has no value")));
-        }
-    }
-    Ok(out)
-}
-
-/// Options from the environment followed by those of the command line.
-fn collect_options(cli: &[String]) -> Result<Vec<(String, String)>, Fail> {
-    let mut words = Vec::new();
-    for var in ["polyfly_nlp_options", "polyfly-nlp_options"] {
-        if let Ok(v) = std::env::var(var) {
-            words.extend(v.split_whitespace().map(str::to_string));
-        }
-    }
-    let mut opts = option_pairs(&words)?;
-    opts.extend(option_pairs(cli)?);
-    Ok(opts)
-}
-
-fn status_name(s: SolveStatus) -> (&'static str, Outcome) {
-    match s {
-        SolveStatus::Solved => ("solved", Outcome::Solved),
-        SolveStatus::SolvedToAcceptableLevel => ("acceptable", Outcome::Acceptable),
-        SolveStatus::MaxIterations => ("max_iterations", Outcome::MaxIterations),
-        SolveStatus::MaxWallTime => ("time_limit", Outcome::TimeLimit),
-        SolveStatus::UserRequestedStop => ("user_stop", Outcome::UserStop),
-        SolveStatus::LocalInfeasibility => ("infeasible", Outcome::Infeasible),
-        SolveStatus::DivergingIterates => ("diverging", Outcome::Diverging),
-        SolveStatus::SearchDirectionTooSmall => ("search_direction_too_small", Outcome::TinyStep),
-        SolveStatus::RestorationFailed => ("restoration_failed", Outcome::RestorationFailed),
-        SolveStatus::ErrorInStepComputation => ("numerical_error", Outcome::StepComputationError),
-        SolveStatus::EvaluationError => ("evaluation_error", Outcome::InvalidNumber),
-        _ => ("numerical_error", Outcome::InternalError),
-    }
-}
-
-fn load(path: &Path) -> Result<NlModel, Fail> {
-    read_nl_file(path).map_err(|e| Fail {
-        code: 4,
-        message: format!("polyfly-nlp: {}: {e}", path.display()),
-    })
-}
-
-/// Builds the problem, taking `objno` out of the options.
-fn build_problem(
-    model: &NlModel,
-    path: &Path,
-    opts: &mut Vec<(String, String)>,
-) -> Result<AmplProblem, Fail> {
-    let mut objective = if model.objectives.is_empty() {
-        None
-    } else {
-        Some(0)
-    };
-    if let Some(k) = opts.iter().position(|(k, _)| k == "objno") {
-        let (_, v) = opts.remove(k);
-        let n: usize = v
-            .parse()
-            .map_err(|_| usage(format!("objno={v}: expected an integer")))?;
-        if n > model.objectives.len() {
-            return Err(usage(format!(
-                "objno={n}, but the model has {} objectives",
-                model.objectives.len()
-            )));
-        }
-        objective = n.checked_sub(1);
-    }
-    AmplProblem::with_objective(model, objective).map_err(|e| Fail {
-        code: 4,
-        message: format!("polyfly-nlp: {}: {e}", path.display()),
-    })
-}
-
-/// The solver settings from `KEY=VALUE` pairs. Nothing is ignored: an unknown
-/// option, a value that does not parse, a value out of range or inconsistent
-/// options (`mu_min > mu_max`, ...) is a usage error naming the option.
-fn settings_from_options(opts: &[(String, String)]) -> Result<Settings, Fail> {
-    let mut settings = Settings::default();
-    for (k, v) in opts {
-        settings
-            .set_option(k, v)
-            .map_err(|e| usage(format!("option {k}={v}: {e}")))?;
-    }
-    settings
-        .validate()
-        .map_err(|e| usage(format!("invalid options: {e}")))?;
-    Ok(settings)
-}
-
-fn solve_polyfly(
-    problem: AmplProblem,
-    opts: &[(String, String)],
-    quiet: bool,
-) -> Result<RunSummary, Fail> {
-    let mut settings = settings_from_options(opts)?;
-    if quiet {
-        settings.print_level = 0;
-    }
-    let start = Instant::now();
-    // The start point, for the .sol file of a problem the solver refuses.
-    let mut x0 = vec![0.0; polyfly::solver::NlpProblem::dims(&problem).n];
-    polyfly::solver::NlpProblem::initial_point(&problem, &mut x0);
-    let mut solver = match Solver::new(problem, settings) {
-        Ok(s) => s,
-        Err(e) => {
-            // Inconsistent data (crossed bounds, ...): a status, not a crash; AMPL still gets a .sol.
-            eprintln!("polyfly-nlp: {e}");
-            return Ok(RunSummary {
-                problem: String::new(),
-                solver: Which::Polyfly,
-                outcome: Outcome::InvalidProblem,
-                status: "invalid_problem",
-                objective: f64::NAN,
-                iterations: 0,
-                solve_time_s: start.elapsed().as_secs_f64(),
-                constraint_violation: f64::NAN,
-                dual_infeasibility: f64::NAN,
-                x: x0,
-                duals: Vec::new(),
-            });
-        }
-    };
-    if quiet {
-        solver.set_output(OutputSink::None);
-    }
-    let r = solver.solve();
-    let elapsed = start.elapsed().as_secs_f64();
-    let p = solver.problem();
-    let (status, outcome) = status_name(r.status);
-    let s = RunSummary {
-        problem: String::new(),
-        solver: Which::Polyfly,
-        outcome,
-        status,
-        objective: p.model_objective(r.objective),
-        iterations: r.iterations,
-        solve_time_s: elapsed,
-        constraint_violation: r.constraint_violation,
-        dual_infeasibility: r.dual_infeasibility,
-        duals: p.ampl_duals(&r.lambda),
-        x: r.x.clone(),
-    };
-    Ok(s)
-}
-
-#[cfg(feature = "ipopt")]
-fn solve_ipopt(
-    mut problem: AmplProblem,
-    opts: &[(String, String)],
-    quiet: bool,
-) -> Result<RunSummary, Fail> {
-    let mut opts: Vec<(String, String)> = opts.to_vec();
-    if quiet {
-        opts.push(("print_level".into(), "0".into()));
-        opts.push(("sb".into(), "yes".into()));
-    }
-    let start = Instant::now();
-    let r = polyfly_ipopt::solve(&mut problem, &opts).map_err(|e| Fail {
-        code: 3,
-        message: format!("polyfly-nlp: ipopt: {e}"),
-    })?;
-    let elapsed = start.elapsed().as_secs_f64();
-    let outcome = polyfly_ipopt::outcome(r.status);
-    let status = match outcome {
-        Outcome::Solved => "solved",
-        Outcome::Acceptable => "acceptable",
-        Outcome::MaxIterations => "max_iterations",
-        Outcome::TimeLimit => "time_limit",
-        Outcome::Infeasible => "infeasible",
-        Outcome::Diverging => "diverging",
-        Outcome::TinyStep => "search_direction_too_small",
-        Outcome::RestorationFailed => "restoration_failed",
-        Outcome::InvalidNumber => "evaluation_error",
-        Outcome::UserStop => "user_stop",
-        _ => "numerical_error",
-    };
-    let s = RunSummary {
-        problem: String::new(),
-        solver: Which::Ipopt,
-        outcome,
-        status,
-        objective: problem.model_objective(r.objective),
-        iterations: r.iterations,
-        solve_time_s: elapsed,
-        constraint_violation: r.constraint_violation,
-        dual_infeasibility: r.dual_infeasibility,
-        duals: problem.ampl_duals(&r.lambda),
-        x: r.x,
-    };
-    Ok(s)
-}
-
-#[cfg(not(feature = "ipopt"))]
-fn solve_ipopt(_: AmplProblem, _: &[(String, String)], _: bool) -> Result<RunSummary, Fail> {
-    Err(usage("--solver ipopt needs a build with the cargo feature `ipopt` (cargo build --features ipopt)"))
-}
-
-/// Reads, builds and solves one file.
-fn run_file(
-    path: &Path,
-    which: Which,
-    opts: &[(String, String)],
-    quiet: bool,
-) -> Result<(NlModel, RunSummary), Fail> {
-    let model = load(path)?;
-    let mut opts = opts.to_vec();
-    let mut problem = build_problem(&model, path, &mut opts)?;
-    // AMPL's optional name files STUB.col and STUB.row, for the solver's messages.
-    let names = |ext: &str| -> Vec<String> {
-        std::fs::read_to_string(path.with_extension(ext))
-            .map(|t| t.lines().map(str::to_string).collect())
-            .unwrap_or_default()
-    };
-    problem.set_names(names("col"), names("row"));
-    let mut s = match which {
-        Which::Polyfly => solve_polyfly(problem, &opts, quiet)?,
-        Which::Ipopt => solve_ipopt(problem, &opts, quiet)?,
-    };
-    s.problem = problem_name(path, &model);
-    Ok((model, s))
-}
-
-fn problem_name(path: &Path, model: &NlModel) -> String {
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().to_string())
-        .unwrap_or_default();
-    if stem.is_empty() {
-        model.header.problem_name.clone().unwrap_or_default()
-    } else {
-        stem
-    }
-}
-
-fn json_number(v: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(v)
-        .map(serde_json::Value::Number)
-        .unwrap_or(serde_json::Value::Null)
-}
-
-fn summary_json(s: &RunSummary) -> serde_json::Value {
-    serde_json::json!({
-        "problem": s.problem,
-        "solver": s.solver.name(),
-        "status": s.status,
-        "objective": json_number(s.objective),
-        "iterations": s.iterations,
-        "solve_time_s": json_number(s.solve_time_s),
-        "constraint_violation": json_number(s.constraint_violation),
-        "dual_infeasibility": json_number(s.dual_infeasibility),
-        "solve_result_num": s.outcome.solve_result_num(),
-    })
-}
-
-fn sol_path(path: &Path) -> PathBuf {
-    let mut p = path.to_path_buf();
-    p.set_extension("sol");
-    p
 }
 
 fn solve_command(args: &SolveArgs) -> Result<u8, Fail> {
-    let (json, write_sol, which) = (args.json, !args.no_sol, args.solver);
+    let (json, write_sol_file, which) = (args.json, !args.no_sol, args.solver.which());
     let rest = &args.options;
     let stub = args.stub.as_deref().ok_or_else(|| usage("missing STUB"))?;
     let mut path = PathBuf::from(stub);
@@ -444,24 +133,8 @@ fn solve_command(args: &SolveArgs) -> Result<u8, Fail> {
     }
     let opts = collect_options(rest)?;
     let (model, s) = run_file(&path, which, &opts, json)?;
-    if write_sol {
-        let msg = format!("polyfly-nlp ({}): {}", which.name(), s.outcome.message());
-        let sol = SolFile {
-            message: msg,
-            options: model.header.options.clone(),
-            vbtol: model.header.vbtol,
-            n_con: model.header.n_con,
-            n_var: model.header.n_var,
-            duals: s.duals.clone(),
-            primals: s.x.clone(),
-            objno: 0,
-            solve_result_num: s.outcome.solve_result_num(),
-        };
-        let sp = sol_path(&path);
-        sol.write(&sp).map_err(|e| Fail {
-            code: 1,
-            message: format!("polyfly-nlp: cannot write {}: {e}", sp.display()),
-        })?;
+    if write_sol_file {
+        write_sol(&path, &model, &s)?;
     }
     if json {
         println!("{}", summary_json(&s));

@@ -9,93 +9,19 @@
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use polyfly::backend::{plan_with, BackendError, SolverBackend};
-use polyfly_planner::bench::{
-    run_bench, Ablation, AblationKey, BenchConfig, BenchError, BenchObserver, BenchScene,
-    BenchTable, Failure, FailureKind, RunError, RunId, RunList, RunOutcome, RunRecord, Variant,
-    TABLE_1_MODELS, TABLE_2_ABLATION, TABLE_3_ABLATION,
+use polyfly::backend::SolverBackend;
+use polyfly::benchmark::{
+    exit_code, json_line, plan_run, progress_text, report_lines, row_name, run_list_lines,
+    trial_label, BenchRequest, BenchSceneFile, BenchSetupError, CUTTING, FAILED,
 };
-use polyfly_planner::nlp::RobotModel;
-use polyfly_planner::plan::PlanOptions;
-use polyfly_planner::scene::load_scene;
+use polyfly_planner::bench::{run_bench, Ablation, BenchError, BenchObserver, RunId, RunRecord};
 
-use super::{model_of, BenchArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE};
-
-/// Title of the list of runs that are not a success.
-const FAILED: &str = "Failed runs";
-/// Title of the list of successes that collide between the knots.
-const CUTTING: &str = "Successes that collide between the knots";
+use super::{model_of, BenchArgs, EXIT_INVALID, EXIT_USAGE};
 
 /// Parses `KEY=V1,V2,...` for clap; an error here is a usage error (exit 2) naming
 /// `--ablation`. Range checks (a negative weight) come later, with exit code 4.
 pub(super) fn parse_ablation(text: &str) -> Result<Ablation, String> {
     Ablation::parse(text)
-}
-
-/// A message for a value out of range (exit code 4), naming the flag.
-fn invalid_value(args: &BenchArgs, ablations: &[Ablation]) -> Option<String> {
-    let bad_weight = |w: f64| !(w.is_finite() && w >= 0.0);
-    if let Some(w) = args.guess.guess_weight.filter(|w| bad_weight(*w)) {
-        return Some(format!("--guess-weight {w}: must be a finite number >= 0"));
-    }
-    if args.max_iter == 0 {
-        return Some("--max-iter 0: must be at least 1".to_string());
-    }
-    if args.trials == 0 {
-        return Some("--trials 0: must be at least 1".to_string());
-    }
-    ablations.iter().find_map(|a| {
-        a.invalid_value()
-            .map(|v| format!("--ablation {v}: must be a finite number >= 0"))
-    })
-}
-
-/// The ablation axes of `--table` or `--ablation`, or a usage error (exit code 2) for
-/// flags that contradict each other.
-fn ablations_of(args: &BenchArgs) -> Result<Vec<Ablation>, String> {
-    let axes = match args.table {
-        Some(2) => vec![Ablation::parse(TABLE_2_ABLATION)?],
-        // The summary's reference is the last value: on against off, 0 and 1 against 5.
-        Some(3) => vec![Ablation::parse(TABLE_3_ABLATION)?],
-        _ => args.ablation.clone(),
-    };
-    if args.table == Some(1) && !args.model.is_empty() {
-        return Err(
-            "--table 1 runs the models polyfly, single and agnostic; it conflicts with --model"
-                .into(),
-        );
-    }
-    for (i, a) in axes.iter().enumerate() {
-        if axes[..i].iter().any(|b| b.key == a.key) {
-            return Err(format!("--ablation {} is given twice", a.key));
-        }
-        let flag = match a.key {
-            AblationKey::GuessWeight => args
-                .guess
-                .guess_weight
-                .is_some()
-                .then_some("--guess-weight"),
-            AblationKey::VelocityInit if args.guess.velocity_init.is_some() => {
-                Some("--velocity-init")
-            }
-            AblationKey::VelocityInit => {
-                args.guess.no_velocity_init.then_some("--no-velocity-init")
-            }
-            AblationKey::Duals => args.guess.cold_duals.then_some("--cold-duals"),
-            AblationKey::TimeWeight => None,
-        };
-        if let Some(flag) = flag {
-            let source = match args.table {
-                Some(t) => format!("--table {t}"),
-                None => "--ablation".to_string(),
-            };
-            return Err(format!(
-                "{source} varies {}; it conflicts with {flag}",
-                a.key
-            ));
-        }
-    }
-    Ok(axes)
 }
 
 /// Exit 0 when every run was solved (or acceptable), 3 when some stopped, 4 for an
@@ -106,58 +32,42 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
         eprintln!("error: {}", super::IPOPT_UNAVAILABLE);
         return EXIT_USAGE;
     }
-    let axes = match ablations_of(args) {
-        Ok(a) => a,
+    let request = BenchRequest {
+        scenes: args
+            .scenes
+            .iter()
+            .map(|path| BenchSceneFile {
+                path: path.clone(),
+                text: None,
+            })
+            .collect(),
+        models: args.model.iter().map(|m| model_of(*m)).collect(),
+        table: args.table,
+        ablations: args.ablation.clone(),
+        trials: args.trials,
+        max_iter: args.max_iter,
+        guess_weight: args.guess.guess_weight,
+        velocity_init: args.guess.velocity_init(),
+        velocity_init_flag: if args.guess.velocity_init.is_some() {
+            "--velocity-init"
+        } else {
+            "--no-velocity-init"
+        },
+        cold_duals: args.guess.cold_duals,
+        safety: args.guess.safety(),
+    };
+    let config = match request.config() {
+        Ok(c) => c,
         Err(e) => {
             eprintln!("error: {e}");
-            return EXIT_USAGE;
+            return match e {
+                BenchSetupError::Usage(_) => EXIT_USAGE,
+                BenchSetupError::Invalid(_) | BenchSetupError::Scene(_) => EXIT_INVALID,
+            };
         }
-    };
-    if let Some(message) = invalid_value(args, &axes) {
-        eprintln!("error: {message}");
-        return EXIT_INVALID;
-    }
-    let mut scenes = Vec::new();
-    for path in &args.scenes {
-        match load_scene(path) {
-            Ok(scene) => scenes.push(BenchScene {
-                path: path.clone(),
-                scene,
-            }),
-            Err(e) => {
-                eprintln!("error: {e}");
-                return EXIT_INVALID;
-            }
-        }
-    }
-    let models = if args.table == Some(1) {
-        TABLE_1_MODELS.to_vec()
-    } else if args.model.is_empty() {
-        vec![RobotModel::PolyFly]
-    } else {
-        args.model.iter().map(|m| model_of(*m)).collect()
-    };
-    let config = BenchConfig {
-        scenes,
-        models,
-        variants: Variant::product(&axes),
-        trials: args.trials,
-        base: PlanOptions {
-            max_iter: args.max_iter,
-            guess_weight: args.guess.guess_weight,
-            velocity_init: args.guess.velocity_init(),
-            cold_duals: args.guess.cold_duals,
-            safety: args.guess.safety(),
-            ..PlanOptions::default()
-        },
     };
     let mut progress = Progress::new(config.total_runs() as u64, backend, args.json);
-    let planner = |scene: &_, opts: &_| {
-        plan_with(scene, opts, backend).map_err(|e| match e {
-            BackendError::Plan(e) => RunError::Plan(e),
-            other => RunError::Other(other.to_string()),
-        })
-    };
+    let planner = |scene: &_, opts: &_| plan_run(scene, opts, backend);
     let table = match run_bench(&config, planner, &mut progress) {
         Ok(t) => t,
         Err(e) => {
@@ -173,65 +83,17 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
     let failures = table.failed_runs();
     let cutting = table.colliding_successes();
     if !args.json {
-        print_table(&table, args.markdown);
-        let notes = summary_lines(&table);
-        if !notes.is_empty() {
-            say!();
-            for n in &notes {
-                if args.markdown {
-                    say!("- {n}");
-                } else {
-                    say!("{n}");
-                }
-            }
-        }
-        if args.markdown {
-            print_runs(FAILED, &failures, true);
-            print_runs(CUTTING, &cutting, true);
+        for line in report_lines(&table, args.markdown) {
+            say!("{line}");
         }
     }
-    print_runs(FAILED, &failures, false);
-    print_runs(CUTTING, &cutting, false);
-    if table.had_error() {
-        EXIT_OTHER
-    } else if table.all_solved() {
-        EXIT_OK
-    } else {
-        EXIT_NOT_SOLVED
+    for line in run_list_lines(FAILED, &failures, false)
+        .into_iter()
+        .chain(run_list_lines(CUTTING, &cutting, false))
+    {
+        eprintln!("{line}");
     }
-}
-
-/// The `plan --json` object, plus `variant`, `trial` and `seed` when ablations run
-/// (without them the object keeps exactly the `plan --json` keys); `None` for a run
-/// whose planner returned an error.
-fn json_line(record: &RunRecord) -> Option<String> {
-    let line = record.plan_summary()?.to_json_line();
-    let id = &record.id;
-    if id.variant.is_empty() {
-        return Some(line);
-    }
-    // Appended to the object so that the `plan --json` keys keep their order.
-    Some(
-        match (line.strip_suffix('}'), serde_json::to_string(&id.variant)) {
-            (Some(head), Ok(label)) => {
-                let seed = id.seed().map_or("null".to_string(), |s| s.to_string());
-                format!(
-                    "{head},\"variant\":{label},\"trial\":{},\"seed\":{seed}}}",
-                    id.trial
-                )
-            }
-            _ => line,
-        },
-    )
-}
-
-/// `scene model[ variant]`.
-fn row_name(scene: &str, model: RobotModel, variant: &str) -> String {
-    format!(
-        "{scene} {}{}{variant}",
-        model.name(),
-        if variant.is_empty() { "" } else { " " }
-    )
+    exit_code(&table)
 }
 
 /// The progress on stderr: an indicatif bar when stderr is a terminal, otherwise one
@@ -301,293 +163,13 @@ impl BenchObserver for Progress {
     }
 
     fn run_finished(&mut self, record: &RunRecord) {
-        let what = Self::what(&record.id);
-        let solver = self.backend.name();
-        match &record.outcome {
-            RunOutcome::Error(e) => self.line(&format!("error: {what} ({solver}): {e}")),
-            RunOutcome::Planned(m) => {
-                if self.json {
-                    if let Some(line) = json_line(record) {
-                        say!("{line}");
-                    }
-                }
-                self.line(&format!(
-                    "{what} ({solver}): {} in {:.2} s, {} iterations{}",
-                    m.status,
-                    m.solve_time_s,
-                    m.iterations,
-                    if m.collision_free { "" } else { ", collides" }
-                ));
+        if self.json {
+            if let Some(line) = json_line(record) {
+                say!("{line}");
             }
         }
+        self.line(&progress_text(record, self.backend));
         self.done += 1;
         self.bar.inc(1);
     }
-}
-
-/// `trial 0 (unperturbed)` or `trial k (--seed k)`.
-fn trial_label(trial: usize) -> String {
-    if trial == 0 {
-        "trial 0 (unperturbed)".to_string()
-    } else {
-        format!("trial {trial} (--seed {trial})")
-    }
-}
-
-/// `what VALUE` of one run, or `what A … B` of several.
-fn describe(f: &Failure, lo: f64, hi: f64) -> String {
-    let status = f.status_name();
-    let range = |digits: usize, unit: &str| {
-        if lo == hi {
-            format!("{lo:.digits$}{unit}")
-        } else {
-            format!("{lo:.digits$} … {hi:.digits$}{unit}")
-        }
-    };
-    match f.kind {
-        FailureKind::Error => format!("{status} (see stderr)"),
-        FailureKind::NotSolved => format!("{status} after {} iterations", range(0, "")),
-        FailureKind::KnotCollision => format!(
-            "{status} but collides at the knots (knot clearance {})",
-            range(4, " m")
-        ),
-        FailureKind::ContinuousCollision => format!(
-            "{status}, collision-free at the knots, but collides between them (continuous \
-             clearance {})",
-            range(4, " m")
-        ),
-    }
-}
-
-/// Prints a list of runs: grouped to stdout as a Markdown list under `title (K):` (or
-/// `title: none.`), or one per run to stderr.
-fn print_runs(title: &str, list: &RunList, markdown: bool) {
-    if markdown {
-        say!();
-        if list.runs.is_empty() {
-            say!("{title}: none.");
-        } else {
-            say!(
-                "{title} ({}), by scene, model and variant (trial k = `--seed k`, trial 0 \
-                 the unperturbed guess):",
-                list.runs.len()
-            );
-            say!();
-            for g in &list.groups {
-                let failure = Failure {
-                    status: g.status,
-                    kind: g.kind,
-                    value: g.min_value,
-                };
-                let n = g.trials.len();
-                let which = if n == g.row_runs && n > 1 {
-                    format!("all {n} trials")
-                } else {
-                    let trials: Vec<String> = g.trials.iter().map(|t| t.to_string()).collect();
-                    format!(
-                        "trial{} {} ({n}/{})",
-                        if n == 1 { "" } else { "s" },
-                        trials.join(", "),
-                        g.row_runs
-                    )
-                };
-                say!(
-                    "- {}: {which}: {}",
-                    row_name(&g.scene, g.model, &g.variant),
-                    describe(&failure, g.min_value, g.max_value)
-                );
-            }
-        }
-    } else if !list.runs.is_empty() {
-        eprintln!("{} ({}):", title.to_lowercase(), list.runs.len());
-        for r in &list.runs {
-            eprintln!(
-                "  {} {}: {}",
-                row_name(&r.id.scene, r.id.model, &r.id.variant),
-                trial_label(r.id.trial),
-                describe(&r.failure, r.failure.value, r.failure.value)
-            );
-        }
-    }
-}
-
-fn fmt(x: Option<f64>, digits: usize) -> String {
-    match x {
-        Some(v) => format!("{v:.digits$}"),
-        None => "-".to_string(),
-    }
-}
-
-fn signed(x: Option<f64>) -> String {
-    match x {
-        Some(v) => format!("{v:+.1}"),
-        None => "-".to_string(),
-    }
-}
-
-/// The table, one line per scene × model × variant, aligned (text) or as Markdown.
-fn print_table(table: &BenchTable, markdown: bool) {
-    let others = table.compared_models();
-    let ablation = table.is_ablation();
-    let reference = table.reference();
-    let mut header: Vec<String> = vec!["scene".into(), "model".into()];
-    if ablation {
-        header.push("variant".into());
-    }
-    for h in [
-        "success",
-        "success (cont.)",
-        "T (s)",
-        "path (m)",
-        "comp. (s)",
-        "iters",
-    ] {
-        header.push(h.into());
-    }
-    for m in &others {
-        header.push(format!("% T impr. vs {m}"));
-    }
-    if let Some(r) = reference {
-        header.push(format!("% iters vs {r}"));
-    }
-    let mut lines = vec![header];
-    for row in &table.rows {
-        let mut line = vec![row.scene.clone(), row.model.name().to_string()];
-        if ablation {
-            line.push(row.variant.clone());
-        }
-        line.push(format!("{}/{}", row.successes, row.runs.len()));
-        line.push(format!("{}/{}", row.continuous_successes, row.runs.len()));
-        line.push(fmt(row.mean_duration_s, 3));
-        line.push(fmt(row.mean_path_length_m, 3));
-        line.push(fmt(row.mean_solve_time_s, 2));
-        line.push(fmt(row.mean_iterations, 0));
-        for m in &others {
-            line.push(if row.model == RobotModel::PolyFly {
-                signed(table.t_improvement_of(row, *m))
-            } else {
-                String::new()
-            });
-        }
-        if let Some(r) = reference {
-            line.push(if row.variant == r {
-                "ref".into()
-            } else {
-                signed(table.iteration_change_of(row))
-            });
-        }
-        lines.push(line);
-    }
-    let columns = lines[0].len();
-    let widths: Vec<usize> = (0..columns)
-        .map(|c| {
-            lines
-                .iter()
-                .map(|l| l[c].chars().count())
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    // The first columns (names) align left, the numbers right.
-    let text_columns = if ablation { 3 } else { 2 };
-    let pad = |c: usize, s: &str| {
-        let fill = widths[c].saturating_sub(s.chars().count());
-        if c < text_columns {
-            format!("{s}{}", " ".repeat(fill))
-        } else {
-            format!("{}{s}", " ".repeat(fill))
-        }
-    };
-    for (i, line) in lines.iter().enumerate() {
-        let cells: Vec<String> = line.iter().enumerate().map(|(c, s)| pad(c, s)).collect();
-        if markdown {
-            say!("| {} |", cells.join(" | "));
-            if i == 0 {
-                let rule: Vec<String> = (0..columns)
-                    .map(|c| {
-                        if c < text_columns {
-                            "-".repeat(widths[c].max(3))
-                        } else {
-                            format!("{}:", "-".repeat(widths[c].max(3) - 1))
-                        }
-                    })
-                    .collect();
-                say!("| {} |", rule.join(" | "));
-            }
-        } else {
-            say!("{}", cells.join("  ").trim_end());
-        }
-    }
-}
-
-/// The direction summaries under the table: PolyFly's T against each other model
-/// (Table I), per variant the scenes that do not always succeed (Table II), and the
-/// mean change in iterations of each variant against the last one (Table III).
-fn summary_lines(table: &BenchTable) -> Vec<String> {
-    let mut out = Vec::new();
-    for c in table.model_comparisons() {
-        let prefix = if c.variant.is_empty() {
-            String::new()
-        } else {
-            format!("{}: ", c.variant)
-        };
-        let slower: Vec<String> = c
-            .slower
-            .iter()
-            .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
-            .collect();
-        out.push(format!(
-            "{prefix}T polyfly <= T {} on {} of the {} scenes where both succeed; mean % T \
-             improvement {}{}",
-            c.other,
-            c.not_slower,
-            c.improvements.len(),
-            signed(c.mean_improvement()),
-            if slower.is_empty() {
-                String::new()
-            } else {
-                format!("; slower on {}", slower.join(", "))
-            }
-        ));
-    }
-    let list = |items: Vec<String>| {
-        if items.is_empty() {
-            "none".to_string()
-        } else {
-            items.join(", ")
-        }
-    };
-    for report in table.variant_reports() {
-        let model = report.model;
-        for s in &report.summaries {
-            let count = |items: &[polyfly_planner::bench::SceneCount]| {
-                list(
-                    items
-                        .iter()
-                        .map(|c| format!("{} ({}/{})", c.scene, c.count, c.runs))
-                        .collect(),
-                )
-            };
-            out.push(format!(
-                "{model} {}: scenes not solved in every trial: {}; successes that collide \
-                 between the knots: {}",
-                s.variant,
-                count(&s.not_always_solved),
-                count(&s.colliding_between_knots)
-            ));
-        }
-        for c in &report.comparisons {
-            out.push(format!(
-                "{model} {} against {}: mean % change in iterations {} over {} scenes \
-                 (all runs), {} over the {} scenes both solve in every trial",
-                c.variant,
-                c.reference,
-                signed(c.mean_all_runs()),
-                c.all_runs.len(),
-                signed(c.mean_always_solved()),
-                c.always_solved.len()
-            ));
-        }
-    }
-    out
 }

@@ -94,9 +94,7 @@ fn backend_of(s: SolverArg) -> polyfly::backend::SolverBackend {
 }
 
 /// What `plan` and `bench` say for `--solver ipopt` in a build without the feature.
-const IPOPT_UNAVAILABLE: &str = "--solver ipopt needs a polyfly built with the cargo feature \
-`ipopt` (cargo build --release --features ipopt; Ipopt is a C library, left out of the \
-default pure-Rust build); this build has only --solver polyfly";
+const IPOPT_UNAVAILABLE: &str = polyfly::backend::IPOPT_UNAVAILABLE;
 
 /// NLP solver.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

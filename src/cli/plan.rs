@@ -2,10 +2,11 @@
 //! outputs of `--out`.
 
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
-use polyfly_planner::multistart::{plan_multistart, MultiStartPlan, MAX_STARTS};
+use polyfly::plan_run::{knots_too_large, PlanFailure, PlanFlags};
+use polyfly_planner::multistart::{plan_multistart, MultiStartPlan};
 use polyfly_planner::output::{write_outputs, PlanSummary};
-use polyfly_planner::plan::{Plan, PlanError, PlanOptions};
-use polyfly_planner::scene::{check_problem_size, load_scene, Scene};
+use polyfly_planner::plan::{Plan, PlanOptions};
+use polyfly_planner::scene::{load_scene, Scene};
 
 use super::{PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE};
 
@@ -18,7 +19,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         eprintln!("error: {}", super::IPOPT_UNAVAILABLE);
         return EXIT_USAGE;
     }
-    if let Some(message) = invalid_flag(args) {
+    if let Some(message) = flags_of(args).invalid() {
         eprintln!("error: {message}");
         return EXIT_INVALID;
     }
@@ -32,7 +33,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     if args.planner == Some(super::PlannerArg::Autotrans) {
         return run_autotrans(args, &scene);
     }
-    if let Some(message) = knots_too_large(args, &scene) {
+    if let Some(message) = knots_too_large(args.knots, &scene) {
         eprintln!("error: {message}");
         return EXIT_INVALID;
     }
@@ -65,26 +66,13 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
     };
     let (result, multi) = match planned {
         Ok(r) => r,
-        Err(BackendError::Plan(e)) => {
-            let file = args.scene.display();
-            return match e {
-                PlanError::InvalidOption { .. } => {
-                    eprintln!("error: {e}");
-                    EXIT_INVALID
-                }
-                PlanError::Guess(g) => {
-                    eprintln!("error: {file}: {g}");
-                    EXIT_INVALID
-                }
-                other => {
-                    eprintln!("error: {file}: {other}");
-                    EXIT_OTHER
-                }
-            };
-        }
         Err(e) => {
-            eprintln!("error: {}: {e}", args.scene.display());
-            return EXIT_OTHER;
+            let failure = PlanFailure::of(&e, &args.scene);
+            eprintln!("error: {}", failure.message());
+            return match failure {
+                PlanFailure::InvalidOption(_) | PlanFailure::Scene(_) => EXIT_INVALID,
+                PlanFailure::Other(_) => EXIT_OTHER,
+            };
         }
     };
     let mut outputs = None;
@@ -348,44 +336,16 @@ fn print_multistart(m: &MultiStartPlan) {
     say!("  starts        {}", cells.join(" | "));
 }
 
-/// A message when `--knots` makes the problem larger than the size limits of the
-/// scene format (exit code 4), naming the flag.
-fn knots_too_large(args: &PlanArgs, scene: &Scene) -> Option<String> {
-    let n = args.knots?;
-    let mut sized = scene.clone();
-    sized.planner.knots = n;
-    check_problem_size(&sized)
-        .err()
-        .map(|e| format!("--knots {n}: {e}"))
-}
-
-/// A message for a flag value out of range (exit code 4), naming the flag.
-fn invalid_flag(args: &PlanArgs) -> Option<String> {
-    let weight = |name: &str, v: Option<f64>| {
-        v.filter(|w| !(w.is_finite() && *w >= 0.0))
-            .map(|w| format!("--{name} {w}: must be a finite number >= 0"))
-    };
-    weight("time-weight", args.time_weight)
-        .or_else(|| weight("guess-weight", args.guess.guess_weight))
-        .or_else(|| {
-            args.knots
-                .filter(|n| *n < 2)
-                .map(|n| format!("--knots {n}: must be at least 2"))
-        })
-        .or_else(|| (args.max_iter == 0).then(|| "--max-iter 0: must be at least 1".to_string()))
-        .or_else(|| (args.starts == 0).then(|| "--starts 0: must be at least 1".to_string()))
-        .or_else(|| {
-            (args.starts > MAX_STARTS)
-                .then(|| format!("--starts {}: at most {MAX_STARTS}", args.starts))
-        })
-        .or_else(|| {
-            (args.starts > 1 && args.solver != super::SolverArg::Polyfly).then(|| {
-                format!(
-                    "--starts {} runs the starts in parallel with the polyfly solver only (not --solver ipopt)",
-                    args.starts
-                )
-            })
-        })
+/// The range-checked flags of `args`.
+fn flags_of(args: &PlanArgs) -> PlanFlags {
+    PlanFlags {
+        time_weight: args.time_weight,
+        guess_weight: args.guess.guess_weight,
+        knots: args.knots,
+        max_iter: args.max_iter,
+        starts: args.starts,
+        solver: super::backend_of(args.solver),
+    }
 }
 
 fn print_summary(

@@ -24,7 +24,7 @@ mod table;
 use std::path::PathBuf;
 
 pub use ablation::{Ablation, AblationKey, Setting, Variant, TABLE_2_ABLATION, TABLE_3_ABLATION};
-pub use record::{Failure, FailureKind, RunId, RunMetrics, RunOutcome, RunRecord};
+pub use record::{Failure, FailureKind, RunId, RunMetrics, RunOutcome, RunRecord, WireError};
 pub use table::{
     iteration_change, mean, t_improvement, BenchTable, FailureGroup, ListedRun, ModelComparison,
     ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison, VariantSummary,
@@ -132,6 +132,154 @@ pub struct Quiet;
 
 impl BenchObserver for Quiet {}
 
+/// One run of a benchmark, by position: which scene of [`BenchConfig::scenes`], which
+/// model, which variant of [`BenchConfig::variants`] and which trial. The runs of
+/// [`BenchConfig::runs`] are independent: each can be planned on its own (in another
+/// process or on another machine, as the Python sweep does) with [`run_one`], and the
+/// records put back together with [`BenchConfig::table`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunSlot {
+    /// Index into [`BenchConfig::scenes`].
+    pub scene: usize,
+    /// The robot model.
+    pub model: RobotModel,
+    /// Index into [`BenchConfig::variants`].
+    pub variant: usize,
+    /// Trial: 0 unperturbed, k ≥ 1 with seed k.
+    pub trial: usize,
+}
+
+impl BenchConfig {
+    /// Every run, in the order [`run_bench`] plans them: scene × model × variant ×
+    /// trial, the scene outermost.
+    pub fn runs(&self) -> Vec<RunSlot> {
+        let mut out = Vec::with_capacity(self.total_runs());
+        for scene in 0..self.scenes.len() {
+            for &model in &self.models {
+                for variant in 0..self.variants.len() {
+                    for trial in 0..self.trials {
+                        out.push(RunSlot {
+                            scene,
+                            model,
+                            variant,
+                            trial,
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The id of a run (`None` when the slot's scene or variant is not in the config).
+    pub fn run_id(&self, slot: &RunSlot) -> Option<RunId> {
+        Some(RunId {
+            scene: self.scenes.get(slot.scene)?.scene.name.clone(),
+            model: slot.model,
+            variant: self.variants.get(slot.variant)?.label.clone(),
+            trial: slot.trial,
+        })
+    }
+
+    /// Checks that there is something to run.
+    pub fn check_not_empty(&self) -> Result<(), BenchError> {
+        for (empty, what) in [
+            (self.scenes.is_empty(), "no scene"),
+            (self.models.is_empty(), "no model"),
+            (self.variants.is_empty(), "no variant"),
+            (self.trials == 0, "0 trials"),
+        ] {
+            if empty {
+                return Err(BenchError::Empty(what));
+            }
+        }
+        Ok(())
+    }
+
+    /// The table of the records of every run of [`BenchConfig::runs`], in that order
+    /// (as [`run_bench`] returns it). Records may come in any order and from
+    /// anywhere (e.g. [`RunRecord::from_wire`]): each is put in its row by its id.
+    pub fn table(&self, records: Vec<RunRecord>) -> BenchTable {
+        let mut rows: Vec<RowAggregate> = Vec::new();
+        let mut grouped: Vec<Vec<Option<RunRecord>>> = Vec::new();
+        for bench_scene in &self.scenes {
+            for &model in &self.models {
+                for variant in &self.variants {
+                    rows.push(RowAggregate::new(
+                        bench_scene.scene.name.clone(),
+                        model,
+                        variant.label.clone(),
+                        Vec::new(),
+                    ));
+                    grouped.push(vec![None; self.trials]);
+                }
+            }
+        }
+        for record in records {
+            // The first row of this id whose trial is still open (a scene listed twice
+            // has two rows of the same id, filled in run order).
+            let row = rows.iter().zip(&grouped).position(|(r, runs)| {
+                r.scene == record.id.scene
+                    && r.model == record.id.model
+                    && r.variant == record.id.variant
+                    && runs.get(record.id.trial).is_some_and(Option::is_none)
+            });
+            if let Some(slot) = row
+                .and_then(|i| grouped.get_mut(i))
+                .and_then(|g| g.get_mut(record.id.trial))
+            {
+                *slot = Some(record);
+            }
+        }
+        let rows = rows
+            .into_iter()
+            .zip(grouped)
+            .map(|(row, runs)| {
+                RowAggregate::new(
+                    row.scene,
+                    row.model,
+                    row.variant,
+                    runs.into_iter().flatten().collect(),
+                )
+            })
+            .collect();
+        let variants = self.variants.iter().map(|v| v.label.clone()).collect();
+        BenchTable::new(rows, variants)
+    }
+}
+
+/// Plans one run of `config` with `planner` and returns its record. A planner
+/// error that is the same for every trial (an invalid option, no initial guess) is a
+/// [`BenchError`]; any other becomes a record with [`RunOutcome::Error`]. A slot
+/// outside the config is [`BenchError::Empty`].
+pub fn run_one<F>(config: &BenchConfig, slot: &RunSlot, planner: F) -> Result<RunRecord, BenchError>
+where
+    F: FnOnce(&Scene, &PlanOptions) -> Result<Plan, RunError>,
+{
+    let (Some(id), Some(bench_scene), Some(variant)) = (
+        config.run_id(slot),
+        config.scenes.get(slot.scene),
+        config.variants.get(slot.variant),
+    ) else {
+        return Err(BenchError::Empty("no such run"));
+    };
+    let opts = config.options(slot.model, variant, slot.trial);
+    let outcome = match planner(&bench_scene.scene, &opts) {
+        Ok(plan) => RunOutcome::Planned(RunMetrics::of(&plan)),
+        Err(RunError::Plan(e @ PlanError::InvalidOption { .. })) => {
+            return Err(BenchError::InvalidOption(e))
+        }
+        Err(RunError::Plan(PlanError::Guess(error))) => {
+            return Err(BenchError::Guess {
+                path: bench_scene.path.clone(),
+                error,
+            })
+        }
+        Err(e) => RunOutcome::Error(e.to_string()),
+    };
+    Ok(RunRecord { id, outcome })
+}
+
 /// Runs every scene × model × variant × trial of `config` with `planner` and returns
 /// the table. A planner error that is the same for every trial (an invalid option, no
 /// initial guess) stops the benchmark; any other becomes a run with
@@ -144,59 +292,17 @@ pub fn run_bench<F>(
 where
     F: FnMut(&Scene, &PlanOptions) -> Result<Plan, RunError>,
 {
-    for (empty, what) in [
-        (config.scenes.is_empty(), "no scene"),
-        (config.models.is_empty(), "no model"),
-        (config.variants.is_empty(), "no variant"),
-        (config.trials == 0, "0 trials"),
-    ] {
-        if empty {
-            return Err(BenchError::Empty(what));
+    config.check_not_empty()?;
+    let mut records = Vec::with_capacity(config.total_runs());
+    for slot in config.runs() {
+        if let Some(id) = config.run_id(&slot) {
+            observer.run_started(&id);
         }
+        let record = run_one(config, &slot, &mut planner)?;
+        observer.run_finished(&record);
+        records.push(record);
     }
-    let mut rows = Vec::new();
-    for bench_scene in &config.scenes {
-        let scene = &bench_scene.scene;
-        for &model in &config.models {
-            for variant in &config.variants {
-                let mut runs = Vec::with_capacity(config.trials);
-                for trial in 0..config.trials {
-                    let id = RunId {
-                        scene: scene.name.clone(),
-                        model,
-                        variant: variant.label.clone(),
-                        trial,
-                    };
-                    observer.run_started(&id);
-                    let opts = config.options(model, variant, trial);
-                    let outcome = match planner(scene, &opts) {
-                        Ok(plan) => RunOutcome::Planned(RunMetrics::of(&plan)),
-                        Err(RunError::Plan(e @ PlanError::InvalidOption { .. })) => {
-                            return Err(BenchError::InvalidOption(e))
-                        }
-                        Err(RunError::Plan(PlanError::Guess(error))) => {
-                            return Err(BenchError::Guess {
-                                path: bench_scene.path.clone(),
-                                error,
-                            })
-                        }
-                        Err(e) => RunOutcome::Error(e.to_string()),
-                    };
-                    let record = RunRecord { id, outcome };
-                    observer.run_finished(&record);
-                    runs.push(record);
-                }
-                rows.push(RowAggregate::new(
-                    scene.name.clone(),
-                    model,
-                    variant.label.clone(),
-                    runs,
-                ));
-            }
-        }
-    }
-    let variants = config.variants.iter().map(|v| v.label.clone()).collect();
-    Ok(BenchTable::new(rows, variants))
+    Ok(config.table(records))
 }
 
 #[cfg(test)]

@@ -242,3 +242,146 @@ impl RunRecord {
         })
     }
 }
+
+/// Why a wire record ([`RunRecord::to_wire`]) could not be read back.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("not a run record: {0}")]
+pub struct WireError(pub String);
+
+/// A float on the wire: its IEEE-754 bits, so that every value (NaN and the
+/// infinities too) comes back bit for bit.
+fn float_bits(x: f64) -> serde_json::Value {
+    serde_json::Value::from(x.to_bits())
+}
+
+impl RunRecord {
+    /// The record as one JSON text that [`RunRecord::from_wire`] reads back
+    /// exactly (floats as their bit patterns): a run planned in another process or
+    /// on another machine (the Python sweep's Ray tasks) is returned this way and
+    /// aggregated with [`crate::bench::BenchConfig::table`].
+    pub fn to_wire(&self) -> String {
+        use serde_json::json;
+        let outcome = match &self.outcome {
+            RunOutcome::Error(message) => json!({ "error": message }),
+            RunOutcome::Planned(m) => json!({ "planned": {
+                "status": m.status.as_str(),
+                "solver_status": m.solver_status.name(),
+                "duration_s": float_bits(m.duration_s),
+                "path_length_m": float_bits(m.path_length_m),
+                "iterations": m.iterations,
+                "solve_time_s": float_bits(m.solve_time_s),
+                "objective": float_bits(m.objective),
+                "min_clearance_knots_m": float_bits(m.min_clearance_knots_m),
+                "min_clearance_continuous_m": float_bits(m.min_clearance_continuous_m),
+                "collision_free": m.collision_free,
+                "certified_clearance_m": float_bits(m.certified_clearance_m),
+                "margin_certified": m.margin_certified,
+                "solver_time_s": float_bits(m.solver_time_s),
+                "safety": m.safety.as_str(),
+                "safety_rounds": m.safety_rounds,
+                "continuous_bound_violation": float_bits(m.continuous_bound_violation),
+                "factorizations": m.factorizations,
+                "evaluation_s": float_bits(m.evaluation_s),
+                "linear_algebra_s": m.linear_algebra_s.map(float_bits),
+            }}),
+        };
+        json!({
+            "scene": self.id.scene,
+            "model": self.id.model.name(),
+            "variant": self.id.variant,
+            "trial": self.id.trial,
+            "outcome": outcome,
+        })
+        .to_string()
+    }
+
+    /// Reads a record written by [`RunRecord::to_wire`].
+    pub fn from_wire(text: &str) -> Result<RunRecord, WireError> {
+        use serde_json::Value;
+        let bad = |what: &str| WireError(what.to_string());
+        let value: Value = serde_json::from_str(text).map_err(|e| WireError(e.to_string()))?;
+        let text_of = |v: &Value, key: &str| -> Result<String, WireError> {
+            v.get(key)
+                .and_then(Value::as_str)
+                .map(str::to_string)
+                .ok_or_else(|| bad(&format!("`{key}` is not a string")))
+        };
+        let count_of = |v: &Value, key: &str| -> Result<usize, WireError> {
+            v.get(key)
+                .and_then(Value::as_u64)
+                .and_then(|n| usize::try_from(n).ok())
+                .ok_or_else(|| bad(&format!("`{key}` is not a count")))
+        };
+        let float_of = |v: &Value, key: &str| -> Result<f64, WireError> {
+            v.get(key)
+                .and_then(Value::as_u64)
+                .map(f64::from_bits)
+                .ok_or_else(|| bad(&format!("`{key}` is not a float's bits")))
+        };
+        let flag_of = |v: &Value, key: &str| -> Result<bool, WireError> {
+            v.get(key)
+                .and_then(Value::as_bool)
+                .ok_or_else(|| bad(&format!("`{key}` is not a boolean")))
+        };
+        let model = text_of(&value, "model")?;
+        let id = RunId {
+            scene: text_of(&value, "scene")?,
+            model: model
+                .parse()
+                .map_err(|e: crate::nlp::UnknownModel| WireError(e.to_string()))?,
+            variant: text_of(&value, "variant")?,
+            trial: count_of(&value, "trial")?,
+        };
+        let outcome = value.get("outcome").ok_or_else(|| bad("no `outcome`"))?;
+        if let Some(message) = outcome.get("error") {
+            let message = message
+                .as_str()
+                .ok_or_else(|| bad("`error` is not a string"))?;
+            return Ok(RunRecord {
+                id,
+                outcome: RunOutcome::Error(message.to_string()),
+            });
+        }
+        let m = outcome
+            .get("planned")
+            .ok_or_else(|| bad("`outcome` is neither `error` nor `planned`"))?;
+        let status = text_of(m, "status")?;
+        let solver_status = text_of(m, "solver_status")?;
+        let safety = text_of(m, "safety")?;
+        let optional = |key: &str| m.get(key).filter(|v| !v.is_null());
+        let metrics = RunMetrics {
+            status: PlanStatus::parse(&status)
+                .ok_or_else(|| bad(&format!("unknown status `{status}`")))?,
+            solver_status: SolveStatus::from_name(&solver_status)
+                .ok_or_else(|| bad(&format!("unknown solver status `{solver_status}`")))?,
+            duration_s: float_of(m, "duration_s")?,
+            path_length_m: float_of(m, "path_length_m")?,
+            iterations: count_of(m, "iterations")?,
+            solve_time_s: float_of(m, "solve_time_s")?,
+            objective: float_of(m, "objective")?,
+            min_clearance_knots_m: float_of(m, "min_clearance_knots_m")?,
+            min_clearance_continuous_m: float_of(m, "min_clearance_continuous_m")?,
+            collision_free: flag_of(m, "collision_free")?,
+            certified_clearance_m: float_of(m, "certified_clearance_m")?,
+            margin_certified: flag_of(m, "margin_certified")?,
+            solver_time_s: float_of(m, "solver_time_s")?,
+            safety: crate::scene::Safety::parse(&safety)
+                .ok_or_else(|| bad(&format!("unknown safety `{safety}`")))?,
+            safety_rounds: count_of(m, "safety_rounds")?,
+            continuous_bound_violation: float_of(m, "continuous_bound_violation")?,
+            factorizations: match optional("factorizations") {
+                None => None,
+                Some(_) => Some(count_of(m, "factorizations")?),
+            },
+            evaluation_s: float_of(m, "evaluation_s")?,
+            linear_algebra_s: match optional("linear_algebra_s") {
+                None => None,
+                Some(_) => Some(float_of(m, "linear_algebra_s")?),
+            },
+        };
+        Ok(RunRecord {
+            id,
+            outcome: RunOutcome::Planned(metrics),
+        })
+    }
+}

@@ -419,3 +419,123 @@ fn an_invalid_option_or_a_missing_guess_stops_the_runner() {
     let stop = run_bench(&config(0), |_, _| unreachable!(), &mut Quiet).unwrap_err();
     assert!(matches!(stop, BenchError::Empty("0 trials")), "{stop}");
 }
+
+/// A fake planner's record for a slot: the trial and the model make the numbers
+/// differ from run to run.
+fn fake_record(config: &BenchConfig, slot: &RunSlot) -> RunRecord {
+    let id = config.run_id(slot).unwrap();
+    if slot.trial == 1 && slot.model == Single {
+        return error(&id.scene, id.model, &id.variant, id.trial);
+    }
+    let t = 3.0 + slot.trial as f64 + slot.variant as f64 / 10.0;
+    let mut record = planned(
+        &id.scene,
+        id.model,
+        &id.variant,
+        id.trial,
+        Solved,
+        t,
+        100 + slot.trial,
+        0.1,
+        0.05,
+    );
+    record.id = id;
+    record
+}
+
+#[test]
+fn runs_planned_one_by_one_in_any_order_give_the_runners_table() {
+    let config = config(3);
+    let slots = config.runs();
+    assert_eq!(slots.len(), config.total_runs());
+    let mut by_runner = Vec::new();
+    let table = run_bench(
+        &config,
+        |_, opts| {
+            by_runner.push((opts.model, opts.seed, opts.guess_weight));
+            Err(RunError::Other("x".into()))
+        },
+        &mut Quiet,
+    )
+    .unwrap();
+    let mut by_slot = Vec::new();
+    let mut records = Vec::new();
+    for slot in &slots {
+        let record = run_one(&config, slot, |_, opts| {
+            by_slot.push((opts.model, opts.seed, opts.guess_weight));
+            Err(RunError::Other("x".into()))
+        })
+        .unwrap();
+        records.push(record);
+    }
+    // The same options in the same order, and the same table.
+    assert_eq!(by_slot, by_runner);
+    assert_eq!(config.table(records.clone()), table);
+    // Records of real plans, handed back reversed, land in their rows.
+    let fake: Vec<RunRecord> = slots.iter().map(|s| fake_record(&config, s)).collect();
+    let mut reversed = fake.clone();
+    reversed.reverse();
+    let table = config.table(reversed);
+    let flat: Vec<RunRecord> = table.rows.iter().flat_map(|r| r.runs.clone()).collect();
+    assert_eq!(flat, fake);
+    assert!(table.had_error());
+    // A slot outside the config is an error, not a panic.
+    let outside = RunSlot {
+        scene: 5,
+        ..slots[0]
+    };
+    assert!(run_one(&config, &outside, |_, _| unreachable!()).is_err());
+}
+
+#[test]
+fn a_wire_record_comes_back_bit_for_bit() {
+    let mut nan = planned(
+        "a",
+        Single,
+        "duals=cold",
+        2,
+        Acceptable,
+        4.25,
+        77,
+        f64::NAN,
+        0.3,
+    );
+    if let RunOutcome::Planned(m) = &mut nan.outcome {
+        m.solver_status = SolveStatus::SolvedToAcceptableLevel;
+        m.factorizations = None;
+        m.linear_algebra_s = None;
+        m.continuous_bound_violation = f64::INFINITY;
+        m.objective = 0.1 + 0.2;
+    }
+    for record in [
+        nan,
+        planned(
+            "maze",
+            PolyFly,
+            "",
+            0,
+            Infeasible,
+            1.0 / 3.0,
+            5,
+            -0.01,
+            -0.02,
+        ),
+        error("b", PolyFly, "", 1),
+    ] {
+        let back = RunRecord::from_wire(&record.to_wire()).unwrap();
+        // PartialEq fails on NaN: compare the wire texts (floats as bits) and the ids.
+        assert_eq!(back.to_wire(), record.to_wire());
+        assert_eq!(back.id, record.id);
+        assert_eq!(
+            back.plan_summary().map(|s| s.to_json_line()),
+            record.plan_summary().map(|s| s.to_json_line())
+        );
+    }
+    for bad in [
+        "",
+        "{}",
+        r#"{"scene":"a","model":"x","variant":"","trial":0,"outcome":{}}"#,
+    ] {
+        assert!(RunRecord::from_wire(bad).is_err(), "{bad}");
+    }
+}
