@@ -24,6 +24,7 @@ tasks, so the cluster's nodes need polyfly installed but not the files.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from typing import Any, List, Optional, Sequence, Tuple
@@ -122,6 +123,10 @@ def _start_ray(address: Optional[str], num_cpus: Optional[int]) -> Any:
     if address:
         ray.init(address=address, logging_level=logging.WARNING, log_to_driver=True)
     else:
+        # Ray runs its workers at nice 15 by default; the plans then lose the CPU to
+        # every other process of the machine, which the CLI does not. A local sweep
+        # runs them at the CLI's priority (0) unless RAY_worker_niceness says otherwise.
+        os.environ.setdefault("RAY_worker_niceness", "0")
         ray.init(
             num_cpus=num_cpus,
             include_dashboard=False,
@@ -140,7 +145,8 @@ def sweep(
 ) -> Tuple[List[str], dict]:
     """Runs every run of ``spec`` as a Ray task. Writes each run's JSON line to ``out``
     (stdout) in the CLI's order as the runs end, and the progress lines to ``err``
-    (stderr). Returns the records (for :func:`report`) and the report.
+    (stderr). Returns the records (for :func:`report`) and the report, with
+    ``timing``: the seconds to start Ray, to run the tasks and to stop Ray.
 
     :raises polyfly.SceneError: an invalid scene, or one without an initial guess.
     :raises polyfly.OptionError: a value out of range or contradicting flags.
@@ -150,7 +156,9 @@ def sweep(
     out = out or sys.stdout
     err = err or sys.stderr
     total = run_count(spec)
+    started = time.perf_counter()
     ray = _start_ray(address, num_cpus)
+    ray_ready = time.perf_counter()
     try:
         task = ray.remote(num_cpus=1)(plan_one)
         spec_ref = ray.put(spec)
@@ -167,9 +175,16 @@ def sweep(
             if line is not None:
                 print(line, file=out, flush=True)
             print(f"[{done + 1}/{total}] {second}", file=err, flush=True)
+        runs_done = time.perf_counter()
     finally:
         ray.shutdown()
-    return records, report(spec, records)
+    result = report(spec, records)
+    result["timing"] = {
+        "ray_start_s": ray_ready - started,
+        "runs_s": runs_done - ray_ready,
+        "ray_stop_s": time.perf_counter() - runs_done,
+    }
+    return records, result
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
@@ -191,14 +206,20 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except (polyfly.SceneError, polyfly.OptionError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 4
+    except polyfly.PolyflyError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
     wall = time.perf_counter() - start
     table = "\n".join(result["report"])
     print(table, file=sys.stderr)
     for line in result["failed"]:
         print(line, file=sys.stderr)
+    timing = result["timing"]
+    runs = max(len(records), 1)
     print(
-        f"sweep: {len(records)} runs in {wall:.2f} s wall time "
-        f"({wall / max(len(records), 1):.3f} s per run)",
+        f"sweep: {len(records)} runs in {wall:.2f} s wall time ({wall / runs:.3f} s per run); "
+        f"Ray start {timing['ray_start_s']:.2f} s, runs {timing['runs_s']:.2f} s "
+        f"({timing['runs_s'] / runs:.3f} s per run), Ray stop {timing['ray_stop_s']:.2f} s",
         file=sys.stderr,
     )
     if args.summary:
