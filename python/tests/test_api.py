@@ -118,6 +118,18 @@ def test_a_bad_scene_raises_scene_error_with_the_clis_message(repo, tmp_path, po
     assert issubclass(polyfly.SceneError, polyfly.PolyflyError)
 
 
+def test_a_dict_scene_may_hold_numpy_values_and_reports_bad_ones(repo):
+    scene = tomllib.loads((repo / SCENE).read_text())
+    scene["goal"]["position"] = np.asarray(scene["goal"]["position"])
+    assert polyfly.check(scene).goal == tuple(scene["goal"]["position"].tolist())
+    scene["limits"]["velocity"] = float("nan")
+    with pytest.raises(polyfly.SceneError, match="<dict>"):
+        polyfly.check(scene)
+    scene["limits"]["velocity"] = object()
+    with pytest.raises(polyfly.SceneError, match="not a scene value"):
+        polyfly.check(scene)
+
+
 def test_an_option_out_of_range_raises_option_error(repo):
     with pytest.raises(polyfly.OptionError, match="--knots 1: must be at least 2"):
         polyfly.plan(repo / SCENE, knots=1)

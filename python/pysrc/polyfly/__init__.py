@@ -84,7 +84,11 @@ def _scene_input(scene: Scene) -> Dict[str, Any]:
     """The keyword arguments of the native call for a scene given as a path, a TOML
     string or a dict (a dict is handed over as JSON, whose keys are the TOML's)."""
     if isinstance(scene, Mapping):
-        return {"text": json.dumps(scene, allow_nan=False), "json": True, "label": "<dict>"}
+        try:
+            text = json.dumps(scene, allow_nan=False, default=_plain)
+        except (TypeError, ValueError) as e:
+            raise SceneError(f"<dict>: {e}") from None
+        return {"text": text, "json": True, "label": "<dict>"}
     if isinstance(scene, os.PathLike):
         return {"path": os.fspath(scene)}
     if isinstance(scene, str):
@@ -95,6 +99,13 @@ def _scene_input(scene: Scene) -> Dict[str, Any]:
     raise TypeError(
         f"scene must be a path, a TOML string or a dict, not {type(scene).__name__}"
     )
+
+
+def _plain(value: Any) -> Any:
+    """A numpy array or scalar in a scene dict as the list or number JSON can hold."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    raise TypeError(f"a {type(value).__name__} is not a scene value")
 
 
 def _rows(flat: Sequence[float], width: int) -> np.ndarray:
