@@ -48,6 +48,12 @@ create_exception!(
 );
 create_exception!(
     _native,
+    UsageError,
+    OptionError,
+    "Options that contradict each other (the CLI's exit code 2)."
+);
+create_exception!(
+    _native,
     PlannerError,
     PolyflyError,
     "The planner or the solver could not run (the CLI's exit code 1)."
@@ -337,7 +343,8 @@ fn bench_config(
     request.max_iter = max_iter;
     request.config().map_err(|e| match e {
         BenchSetupError::Scene(m) => SceneError::new_err(m),
-        BenchSetupError::Usage(m) | BenchSetupError::Invalid(m) => OptionError::new_err(m),
+        BenchSetupError::Usage(m) => UsageError::new_err(m),
+        BenchSetupError::Invalid(m) => OptionError::new_err(m),
     })
 }
 
@@ -444,6 +451,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("PolyflyError", py.get_type::<PolyflyError>())?;
     m.add("SceneError", py.get_type::<SceneError>())?;
     m.add("OptionError", py.get_type::<OptionError>())?;
+    m.add("UsageError", py.get_type::<UsageError>())?;
     m.add("PlannerError", py.get_type::<PlannerError>())?;
     m.add("NlError", py.get_type::<NlError>())?;
     m.add("IPOPT_AVAILABLE", SolverBackend::IPOPT_AVAILABLE)?;

@@ -137,6 +137,10 @@ def test_an_option_out_of_range_raises_option_error(repo):
         polyfly.plan(repo / SCENE, model="triple")
     with pytest.raises(polyfly.OptionError, match="--time-weight -1"):
         polyfly.plan(repo / SCENE, time_weight=-1.0)
+    with pytest.raises(polyfly.OptionError, match="--max-iter -1"):
+        polyfly.plan(repo / SCENE, max_iter=-1)
+    with pytest.raises(polyfly.OptionError, match="--seed 1.5"):
+        polyfly.plan(repo / SCENE, seed=1.5)
     with pytest.raises(TypeError):
         polyfly.plan(42)
 

@@ -76,7 +76,9 @@ def test_a_bad_scene_stops_the_sweep_with_scene_error(tmp_path):
 
 def test_contradicting_flags_are_option_errors(repo):
     spec = sweep.make_spec([str(repo / SCENES[0])], models=["single"], table=1)
-    with pytest.raises(polyfly.OptionError, match="--table 1"):
+    with pytest.raises(polyfly.UsageError, match="--table 1"):
         sweep.run_count(spec)
+    assert sweep.main([str(repo / SCENES[0]), "--table", "1", "--model", "single"]) == 2
+    assert sweep.main([str(repo / SCENES[0]), "--trials", "0"]) == 4
     with pytest.raises(polyfly.OptionError, match="--trials 0"):
         sweep.run_count(sweep.make_spec([str(repo / SCENES[0])], trials=0))

@@ -32,6 +32,7 @@ from ._native import (
     PlannerError,
     PolyflyError,
     SceneError,
+    UsageError,
 )
 
 __all__ = [
@@ -44,6 +45,7 @@ __all__ = [
     "PolyflyError",
     "SceneError",
     "OptionError",
+    "UsageError",
     "PlannerError",
     "NlError",
     "IPOPT_AVAILABLE",
@@ -219,6 +221,9 @@ def plan(
     :raises OptionError: an option out of range (the message names the flag).
     :raises PlannerError: the planner could not run.
     """
+    for flag, value in (("max-iter", max_iter), ("knots", knots), ("seed", seed)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 0):
+            raise OptionError(f"--{flag} {value!r}: must be a non-negative integer")
     out = _native.plan(
         **_scene_input(scene),
         model=model,

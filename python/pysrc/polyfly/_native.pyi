@@ -15,6 +15,9 @@ class SceneError(PolyflyError):
 class OptionError(PolyflyError):
     """An option out of range, or options that contradict each other."""
 
+class UsageError(OptionError):
+    """Options that contradict each other (the CLI's exit code 2)."""
+
 class PlannerError(PolyflyError):
     """The planner or the solver could not run."""
 

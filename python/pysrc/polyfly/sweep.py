@@ -87,6 +87,26 @@ def json_line(record: str) -> Optional[str]:
     return _native.bench_json_line(record)
 
 
+def _count(text: str) -> int:
+    """A non-negative integer flag value (0 is left to the Rust checks, which name
+    the flag as the CLI does)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is negative")
+    return value
+
+
+def _positive(text: str) -> int:
+    """A positive integer flag value."""
+    value = _count(text)
+    if value == 0:
+        raise argparse.ArgumentTypeError("must be at least 1")
+    return value
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="python -m polyfly.sweep",
@@ -94,7 +114,7 @@ def _parser() -> argparse.ArgumentParser:
         "Ray tasks; print its --json lines, then its table.",
     )
     p.add_argument("scenes", nargs="+", metavar="SCENE", help="scene files")
-    p.add_argument("--trials", type=int, default=1, metavar="T",
+    p.add_argument("--trials", type=_count, default=1, metavar="T",
                    help="trials per scene and model (trial 0 unperturbed, trial k seed k)")
     p.add_argument("--model", action="append", default=[], metavar="M",
                    choices=["polyfly", "single", "agnostic"],
@@ -103,11 +123,11 @@ def _parser() -> argparse.ArgumentParser:
                    help="vary one setting over the values (repeatable), as polyfly bench")
     p.add_argument("--table", type=int, choices=[1, 2, 3], metavar="N",
                    help="a table of the paper (1: models polyfly, single, agnostic)")
-    p.add_argument("--max-iter", type=int, default=1000, metavar="K",
+    p.add_argument("--max-iter", type=_count, default=1000, metavar="K",
                    help="iteration limit of each run")
     p.add_argument("--address", metavar="ADDR",
                    help="Ray cluster to join (auto, or HOST:PORT); default: a local Ray")
-    p.add_argument("--num-cpus", type=int, metavar="N",
+    p.add_argument("--num-cpus", type=_positive, metavar="N",
                    help="CPUs of the local Ray instance (default: all)")
     p.add_argument("--summary", metavar="FILE", help="also write the table to FILE")
     p.add_argument("--markdown", action="store_true", help="the table as Markdown")
@@ -203,6 +223,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     start = time.perf_counter()
     try:
         records, result = sweep(spec, address=args.address, num_cpus=args.num_cpus)
+    except polyfly.UsageError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except (polyfly.SceneError, polyfly.OptionError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 4
