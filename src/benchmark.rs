@@ -587,3 +587,84 @@ pub fn exit_code(table: &BenchTable) -> i32 {
         3
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene_file(name: &str, with_text: bool) -> BenchSceneFile {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("scenes")
+            .join(name);
+        let text = with_text.then(|| std::fs::read_to_string(&path).unwrap());
+        BenchSceneFile { path, text }
+    }
+
+    #[test]
+    fn a_scene_sent_as_text_is_the_scene_of_its_file() {
+        let from_files = BenchRequest {
+            trials: 2,
+            ..BenchRequest::new(vec![
+                scene_file("gap_9.toml", false),
+                scene_file("maze_1.toml", false),
+            ])
+        };
+        let from_texts = BenchRequest {
+            trials: 2,
+            ..BenchRequest::new(vec![
+                scene_file("gap_9.toml", true),
+                scene_file("maze_1.toml", true),
+            ])
+        };
+        let (a, b) = (from_files.config().unwrap(), from_texts.config().unwrap());
+        assert_eq!(a.runs(), b.runs());
+        assert_eq!(a.total_runs(), 4);
+        for (x, y) in a.scenes.iter().zip(&b.scenes) {
+            assert_eq!(x.scene, y.scene);
+            assert_eq!(x.path, y.path);
+        }
+        let ids: Vec<_> = a.runs().iter().map(|s| a.run_id(s).unwrap()).collect();
+        assert_eq!(ids[1].scene, "gap_9");
+        assert_eq!(ids[1].seed(), Some(1));
+        assert_eq!(ids[2].scene, "maze_1");
+    }
+
+    #[test]
+    fn the_flags_are_checked_in_the_clis_order_and_classes() {
+        let base = || BenchRequest::new(vec![scene_file("gap_9.toml", true)]);
+        let usage = BenchRequest {
+            table: Some(1),
+            models: vec![RobotModel::Single],
+            ..base()
+        };
+        assert!(
+            matches!(usage.config(), Err(BenchSetupError::Usage(m)) if m.contains("--table 1"))
+        );
+        let twice = BenchRequest {
+            ablations: vec![
+                Ablation::parse("duals=warm,cold").unwrap(),
+                Ablation::parse("duals=cold").unwrap(),
+            ],
+            ..base()
+        };
+        assert!(
+            matches!(twice.config(), Err(BenchSetupError::Usage(m)) if m.contains("given twice"))
+        );
+        let zero = BenchRequest {
+            trials: 0,
+            ..base()
+        };
+        assert_eq!(
+            zero.config().unwrap_err(),
+            BenchSetupError::Invalid("--trials 0: must be at least 1".into())
+        );
+        let mut bad = base();
+        bad.scenes[0].text = Some("format = 3\n".into());
+        assert!(matches!(bad.config(), Err(BenchSetupError::Scene(m)) if m.contains("`format`")));
+        let table = BenchRequest {
+            table: Some(1),
+            ..base()
+        };
+        assert_eq!(table.config().unwrap().models, TABLE_1_MODELS.to_vec());
+    }
+}
