@@ -12,6 +12,9 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 
+# No usage statistics from the local Ray instances of the tests.
+os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+
 #: The `plan --json` keys that are wall times: they differ from run to run of the
 #: same plan, so they are left out of every comparison. Everything else (T, the
 #: iterations, the objective, the clearances, the counts) must be equal.

@@ -138,6 +138,9 @@ def _start_ray(address: Optional[str], num_cpus: Optional[int]) -> Any:
     """Connects to the cluster at ``address``, or starts a local Ray instance."""
     import logging
 
+    # No usage report from Ray's processes to its makers (Ray sends one by default);
+    # RAY_USAGE_STATS_ENABLED=1 in the environment turns it back on.
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     import ray
 
     if address:
