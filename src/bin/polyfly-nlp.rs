@@ -276,7 +276,8 @@ fn compare_command(dir: &str, time_limit: Option<f64>, options: &[String]) -> Re
                     Which::Polyfly => "max_wall_time",
                     Which::Ipopt => "max_cpu_time",
                 };
-                o.push((key.into(), t.to_string()));
+                // a decimal point: Ipopt reads "60" as an integer and refuses it
+                o.push((key.into(), format!("{t:?}")));
             }
             o
         })
