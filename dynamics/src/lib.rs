@@ -19,7 +19,8 @@
 //! - Sreenath, Lee and Kumar's geometric controller and the rotor allocation
 //!   ([`control`]), and the closed-loop simulation of a plan on the full model
 //!   with rotor limits, slack detection and seeded disturbances
-//!   ([`simulate_plan`], module [`mod@simulate`]);
+//!   ([`simulate_plan`], module [`mod@simulate`]), and the executed clearance
+//!   of the flown bodies ([`executed_clearance`]);
 //!
 //! Units: SI (m, s, kg, N). World frame: right-handed, z up, gravity `−g e₃`.
 //! The cable direction `q` is the unit vector from the quadrotor to the payload.
@@ -41,6 +42,7 @@
 
 pub mod control;
 pub mod error;
+pub mod executed;
 pub mod flatness;
 pub mod integrator;
 pub mod model;
@@ -53,6 +55,7 @@ pub use control::{
     geometric_control, ControlCommand, ControlGains, FeedForward, RotorAllocation, SaturatedInput,
 };
 pub use error::DynamicsError;
+pub use executed::{executed_clearance, posed_bodies, ExecutedClearance};
 pub use flatness::{flatness_map, plan_report, FlatOutput, FlatState};
 pub use integrator::{
     zoh_inner_control_points, zoh_jacobian, zoh_step, zoh_weighted_hessian, JerkTrajectory,

@@ -1,25 +1,32 @@
 //! `polyfly bench SCENE... [--model M]... [--ablation KEY=V,...]... [--table 1|2|3]
-//! [--trials T] [--json] [--markdown]`: the flags become a
+//! [--trials T] [--json] [--markdown] [--planner polyfly,autotrans]
+//! [--autotrans-margins published,reduced] [--simulate]`: the flags become a
 //! [`BenchConfig`](polyfly_planner::bench::BenchConfig), the library
 //! ([`polyfly_planner::bench`]) runs every scene × model × variant × trial and
 //! aggregates the paper's tables; this module draws the progress, and renders the
 //! table (text or Markdown), the direction summaries and the lists of runs, or one
 //! `plan --json` object per run.
 
+use std::cell::RefCell;
 use std::io::IsTerminal;
+use std::rc::Rc;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use polyfly::autotrans::{plan_autotrans, AutoTransReport};
 use polyfly::backend::{plan_with, BackendError, SolverBackend};
 use polyfly_planner::bench::{
-    run_bench, Ablation, AblationKey, BenchConfig, BenchError, BenchObserver, BenchScene,
-    BenchTable, Failure, FailureKind, RunError, RunId, RunList, RunOutcome, RunRecord, Variant,
-    TABLE_1_MODELS, TABLE_2_ABLATION, TABLE_3_ABLATION,
+    run_bench_planners, Ablation, AblationKey, BenchConfig, BenchError, BenchObserver, BenchScene,
+    BenchTable, Failure, FailureKind, PlannerId, RowAggregate, RunError, RunId, RunList,
+    RunOutcome, RunRecord, Tracking, Variant, TABLE_1_MODELS, TABLE_2_ABLATION, TABLE_3_ABLATION,
 };
 use polyfly_planner::nlp::RobotModel;
 use polyfly_planner::plan::PlanOptions;
 use polyfly_planner::scene::load_scene;
 
-use super::{model_of, BenchArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_USAGE};
+use super::{
+    model_of, AutoTransMarginsArg, BenchArgs, PlannerArg, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK,
+    EXIT_OTHER, EXIT_USAGE,
+};
 
 /// Title of the list of runs that are not a success.
 const FAILED: &str = "Failed runs";
@@ -43,6 +50,12 @@ fn invalid_value(args: &BenchArgs, ablations: &[Ablation]) -> Option<String> {
     }
     if args.trials == 0 {
         return Some("--trials 0: must be at least 1".to_string());
+    }
+    if args.solver == super::SolverArg::Ipopt && !runs_polyfly(args) {
+        return Some(
+            "--solver ipopt is for the polyfly planner only (not --planner autotrans alone)"
+                .to_string(),
+        );
     }
     ablations.iter().find_map(|a| {
         a.invalid_value()
@@ -98,6 +111,83 @@ fn ablations_of(args: &BenchArgs) -> Result<Vec<Ablation>, String> {
     Ok(axes)
 }
 
+/// Whether PolyFly's planner runs (`--planner` empty or naming `polyfly`).
+fn runs_polyfly(args: &BenchArgs) -> bool {
+    args.planner.is_empty() || args.planner.contains(&PlannerArg::Polyfly)
+}
+
+/// The baseline planners of `--planner` and `--autotrans-margins` (AutoTrans at each
+/// margin, published then reduced by default), or a usage error (exit code 2) for flags
+/// that contradict each other.
+fn baselines_of(args: &BenchArgs) -> Result<Vec<PlannerId>, String> {
+    for (i, p) in args.planner.iter().enumerate() {
+        if args.planner[..i].contains(p) {
+            return Err(format!("--planner {} is given twice", planner_name(*p)));
+        }
+    }
+    for (i, m) in args.autotrans_margins.iter().enumerate() {
+        if args.autotrans_margins[..i].contains(m) {
+            return Err(format!("--autotrans-margins {} is given twice", m.name()));
+        }
+    }
+    let autotrans = args.planner.contains(&PlannerArg::Autotrans);
+    if !autotrans {
+        if !args.autotrans_margins.is_empty() {
+            return Err("--autotrans-margins needs --planner autotrans".into());
+        }
+        return Ok(Vec::new());
+    }
+    if let Some(t @ (2 | 3)) = args.table {
+        return Err(format!(
+            "--table {t} varies settings of the polyfly planner; it conflicts with --planner autotrans"
+        ));
+    }
+    if !args.ablation.is_empty() {
+        return Err(
+            "--ablation varies settings of the polyfly planner; it conflicts with --planner autotrans"
+                .into(),
+        );
+    }
+    if !runs_polyfly(args) {
+        if args.table == Some(1) {
+            return Err("--table 1 runs the polyfly planner's models; it conflicts with --planner autotrans without polyfly".into());
+        }
+        if !args.model.is_empty() {
+            return Err(
+                "--model is for the polyfly planner; it conflicts with --planner autotrans without polyfly"
+                    .into(),
+            );
+        }
+    }
+    let margins = if args.autotrans_margins.is_empty() {
+        vec![AutoTransMarginsArg::Published, AutoTransMarginsArg::Reduced]
+    } else {
+        args.autotrans_margins.clone()
+    };
+    Ok(margins
+        .into_iter()
+        .map(|m| PlannerId::baseline(AUTOTRANS, m.name()))
+        .collect())
+}
+
+/// The name of the AutoTrans baseline in `--planner` and the JSON lines.
+const AUTOTRANS: &str = "autotrans";
+
+/// `polyfly` or `autotrans`.
+fn planner_name(p: PlannerArg) -> &'static str {
+    match p {
+        PlannerArg::Polyfly => PlannerId::POLYFLY,
+        PlannerArg::Autotrans => AUTOTRANS,
+    }
+}
+
+/// The margins of an AutoTrans planner id (its setting).
+fn margins_of(id: &PlannerId) -> Option<AutoTransMarginsArg> {
+    [AutoTransMarginsArg::Published, AutoTransMarginsArg::Reduced]
+        .into_iter()
+        .find(|m| m.name() == id.setting)
+}
+
 /// Exit 0 when every run was solved (or acceptable), 3 when some stopped, 4 for an
 /// invalid scene or value, 2 for contradicting flags, 1 when a run could not start.
 pub(super) fn run(args: &BenchArgs) -> i32 {
@@ -108,6 +198,13 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
     }
     let axes = match ablations_of(args) {
         Ok(a) => a,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    let baselines = match baselines_of(args) {
+        Ok(b) => b,
         Err(e) => {
             eprintln!("error: {e}");
             return EXIT_USAGE;
@@ -130,7 +227,9 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
             }
         }
     }
-    let models = if args.table == Some(1) {
+    let models = if !runs_polyfly(args) {
+        Vec::new()
+    } else if args.table == Some(1) {
         TABLE_1_MODELS.to_vec()
     } else if args.model.is_empty() {
         vec![RobotModel::PolyFly]
@@ -150,15 +249,39 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
             safety: args.guess.safety(),
             ..PlanOptions::default()
         },
+        baselines,
+        simulate: args
+            .simulate
+            .then(polyfly_dynamics::SimulationSettings::default),
     };
+    // The AutoTrans report of the last run, for its JSON line.
+    let last_report: Rc<RefCell<Option<AutoTransReport>>> = Rc::default();
     let mut progress = Progress::new(config.total_runs() as u64, backend, args.json);
-    let planner = |scene: &_, opts: &_| {
-        plan_with(scene, opts, backend).map_err(|e| match e {
-            BackendError::Plan(e) => RunError::Plan(e),
-            other => RunError::Other(other.to_string()),
-        })
+    progress.say_planner = !args.planner.is_empty();
+    progress.simulate = args.simulate;
+    progress.last_report = Rc::clone(&last_report);
+    let planner = |scene: &_, opts: &_, which: &PlannerId| {
+        if which.is_polyfly() {
+            return plan_with(scene, opts, backend).map_err(|e| match e {
+                BackendError::Plan(e) => RunError::Plan(e),
+                other => RunError::Other(other.to_string()),
+            });
+        }
+        let Some(margins) = margins_of(which) else {
+            return Err(RunError::Other(format!(
+                "unknown planner `{}`",
+                which.label()
+            )));
+        };
+        match plan_autotrans(scene, &margins.options()) {
+            Ok((plan, report)) => {
+                *last_report.borrow_mut() = Some(report);
+                Ok(plan)
+            }
+            Err(e) => Err(RunError::Other(e.to_string())),
+        }
     };
-    let table = match run_bench(&config, planner, &mut progress) {
+    let table = match run_bench_planners(&config, planner, &mut progress) {
         Ok(t) => t,
         Err(e) => {
             progress.finish();
@@ -173,7 +296,7 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
     let failures = table.failed_runs();
     let cutting = table.colliding_successes();
     if !args.json {
-        print_table(&table, args.markdown);
+        print_table(&table, args.markdown, args.simulate);
         let notes = summary_lines(&table);
         if !notes.is_empty() {
             say!();
@@ -201,35 +324,106 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
     }
 }
 
-/// The `plan --json` object, plus `variant`, `trial` and `seed` when ablations run
-/// (without them the object keeps exactly the `plan --json` keys); `None` for a run
-/// whose planner returned an error.
-fn json_line(record: &RunRecord) -> Option<String> {
-    let line = record.plan_summary()?.to_json_line();
-    let id = &record.id;
-    if id.variant.is_empty() {
-        return Some(line);
+/// Appends `"key":value` pairs to a one-line JSON object (so that the keys before
+/// them keep their order).
+fn append_keys(line: String, keys: &[(&str, serde_json::Value)]) -> String {
+    if keys.is_empty() {
+        return line;
     }
-    // Appended to the object so that the `plan --json` keys keep their order.
-    Some(
-        match (line.strip_suffix('}'), serde_json::to_string(&id.variant)) {
-            (Some(head), Ok(label)) => {
-                let seed = id.seed().map_or("null".to_string(), |s| s.to_string());
-                format!(
-                    "{head},\"variant\":{label},\"trial\":{},\"seed\":{seed}}}",
-                    id.trial
-                )
-            }
-            _ => line,
-        },
-    )
+    let Some(head) = line.strip_suffix('}') else {
+        return line;
+    };
+    let mut out = head.to_string();
+    for (key, value) in keys {
+        if !out.ends_with('{') {
+            out.push(',');
+        }
+        out.push_str(&format!("\"{key}\":{value}"));
+    }
+    out.push('}');
+    out
 }
 
-/// `scene model[ variant]`.
-fn row_name(scene: &str, model: RobotModel, variant: &str) -> String {
+/// The `simulation` object of a `bench --simulate --json` line: the numbers of
+/// `simulate --json` (`null` for a run not flown, `{"error": ...}` for one that could
+/// not be simulated).
+fn simulation_json(tracking: Option<&Result<Tracking, String>>) -> serde_json::Value {
+    use serde_json::{json, Value};
+    let num = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    match tracking {
+        None => Value::Null,
+        Some(Err(e)) => json!({ "error": e }),
+        Some(Ok(t)) => {
+            let m = &t.metrics;
+            json!({
+                "status": t.status.as_str(),
+                "flown_s": t.flown_s,
+                "payload_error_mean_m": m.payload_error_mean_m,
+                "payload_error_max_m": m.payload_error_max_m,
+                "payload_error_mean_x_m": m.payload_error_axis_mean_m[0],
+                "payload_error_mean_y_m": m.payload_error_axis_mean_m[1],
+                "payload_error_mean_z_m": m.payload_error_axis_mean_m[2],
+                "quad_error_mean_m": m.quad_error_mean_m,
+                "quad_error_max_m": m.quad_error_max_m,
+                "quad_error_mean_x_m": m.quad_error_axis_mean_m[0],
+                "quad_error_mean_y_m": m.quad_error_axis_mean_m[1],
+                "quad_error_mean_z_m": m.quad_error_axis_mean_m[2],
+                "min_cable_tension_n": num(m.min_cable_tension_n),
+                "saturated_fraction": m.saturated_fraction,
+                "max_rotor_thrust_n": num(m.max_rotor_thrust_n),
+                "min_rotor_thrust_n": num(m.min_rotor_thrust_n),
+                "executed_min_clearance_m": num(t.executed_clearance_m),
+            })
+        }
+    }
+}
+
+/// The `plan --json` object, plus `variant`, `trial` and `seed` when ablations run,
+/// `planner` when `--planner` is given (and for AutoTrans `autotrans_margins`, `trial`,
+/// `seed` and the `autotrans` object of `plan --json`), `simulation` with `--simulate`
+/// (without these flags the object keeps exactly the `plan --json` keys); `None` for
+/// a run whose planner returned an error.
+fn json_line(
+    record: &RunRecord,
+    say_planner: bool,
+    simulate: bool,
+    report: Option<&AutoTransReport>,
+) -> Option<String> {
+    let line = record.plan_summary()?.to_json_line();
+    let id = &record.id;
+    let mut keys: Vec<(&str, serde_json::Value)> = Vec::new();
+    if !id.variant.is_empty() {
+        keys.push(("variant", id.variant.clone().into()));
+        keys.push(("trial", id.trial.into()));
+        keys.push(("seed", id.seed().into()));
+    }
+    if say_planner || !id.planner.is_polyfly() {
+        keys.push(("planner", id.planner.name.clone().into()));
+    }
+    if !id.planner.is_polyfly() {
+        keys.push(("autotrans_margins", id.planner.setting.clone().into()));
+        keys.push(("trial", id.trial.into()));
+        keys.push(("seed", id.seed().into()));
+        if let Some(r) = report {
+            keys.push(("autotrans", super::plan::autotrans_json(r)));
+        }
+    }
+    if simulate {
+        keys.push(("simulation", simulation_json(record.tracking.as_ref())));
+    }
+    // Appended to the object so that the `plan --json` keys keep their order.
+    Some(append_keys(line, &keys))
+}
+
+/// `scene model[ variant]`, or `scene autotrans MARGINS` for a baseline's run.
+fn row_name(scene: &str, planner: &PlannerId, model: RobotModel, variant: &str) -> String {
+    let model = if planner.is_polyfly() {
+        model.name().to_string()
+    } else {
+        planner.label()
+    };
     format!(
-        "{scene} {}{}{variant}",
-        model.name(),
+        "{scene} {model}{}{variant}",
         if variant.is_empty() { "" } else { " " }
     )
 }
@@ -247,6 +441,12 @@ struct Progress {
     backend: SolverBackend,
     /// Print each run's `plan --json` object on stdout.
     json: bool,
+    /// Say each run's planner in its JSON line (`--planner` given).
+    say_planner: bool,
+    /// Add the `simulation` object to the JSON lines (`--simulate`).
+    simulate: bool,
+    /// The AutoTrans report of the run that just ended (set by the planner callback).
+    last_report: Rc<RefCell<Option<AutoTransReport>>>,
 }
 
 impl Progress {
@@ -269,6 +469,9 @@ impl Progress {
             done: 0,
             backend,
             json,
+            say_planner: false,
+            simulate: false,
+            last_report: Rc::default(),
         }
     }
 
@@ -276,7 +479,7 @@ impl Progress {
     fn what(id: &RunId) -> String {
         format!(
             "{} {}",
-            row_name(&id.scene, id.model, &id.variant),
+            row_name(&id.scene, &id.planner, id.model, &id.variant),
             trial_label(id.trial)
         )
     }
@@ -302,17 +505,32 @@ impl BenchObserver for Progress {
 
     fn run_finished(&mut self, record: &RunRecord) {
         let what = Self::what(&record.id);
-        let solver = self.backend.name();
+        let solver = if record.id.planner.is_polyfly() {
+            self.backend.name()
+        } else {
+            "L-BFGS"
+        };
+        let report = self.last_report.borrow_mut().take();
+        let flight = match &record.tracking {
+            None => String::new(),
+            Some(Ok(t)) => format!(
+                "; flown: {}, payload error mean {:.2} cm",
+                t.status.as_str(),
+                100.0 * t.metrics.payload_error_mean_m
+            ),
+            Some(Err(e)) => format!("; not flown: {e}"),
+        };
         match &record.outcome {
             RunOutcome::Error(e) => self.line(&format!("error: {what} ({solver}): {e}")),
             RunOutcome::Planned(m) => {
                 if self.json {
-                    if let Some(line) = json_line(record) {
+                    let report = report.as_ref().filter(|_| !record.id.planner.is_polyfly());
+                    if let Some(line) = json_line(record, self.say_planner, self.simulate, report) {
                         say!("{line}");
                     }
                 }
                 self.line(&format!(
-                    "{what} ({solver}): {} in {:.2} s, {} iterations{}",
+                    "{what} ({solver}): {} in {:.2} s, {} iterations{}{flight}",
                     m.status,
                     m.solve_time_s,
                     m.iterations,
@@ -393,7 +611,7 @@ fn print_runs(title: &str, list: &RunList, markdown: bool) {
                 };
                 say!(
                     "- {}: {which}: {}",
-                    row_name(&g.scene, g.model, &g.variant),
+                    row_name(&g.scene, &g.planner, g.model, &g.variant),
                     describe(&failure, g.min_value, g.max_value)
                 );
             }
@@ -403,7 +621,7 @@ fn print_runs(title: &str, list: &RunList, markdown: bool) {
         for r in &list.runs {
             eprintln!(
                 "  {} {}: {}",
-                row_name(&r.id.scene, r.id.model, &r.id.variant),
+                row_name(&r.id.scene, &r.id.planner, r.id.model, &r.id.variant),
                 trial_label(r.id.trial),
                 describe(&r.failure, r.failure.value, r.failure.value)
             );
@@ -425,9 +643,39 @@ fn signed(x: Option<f64>) -> String {
     }
 }
 
-/// The table, one line per scene × model × variant, aligned (text) or as Markdown.
-fn print_table(table: &BenchTable, markdown: bool) {
+/// The tracking columns of `--simulate`.
+const TRACKING_COLUMNS: [&str; 7] = [
+    "sim. status",
+    "e_L mean (cm)",
+    "e_L max (cm)",
+    "e_Q mean (cm)",
+    "T min (N)",
+    "sat. (%)",
+    "exec. clear. (m)",
+];
+
+/// The tracking cells of a row (empty cells for a row with nothing flown).
+fn tracking_cells(row: &RowAggregate) -> Vec<String> {
+    let Some(t) = &row.tracking else {
+        return vec![String::new(); TRACKING_COLUMNS.len()];
+    };
+    let cm = |x: Option<f64>| fmt(x.map(|v| 100.0 * v), 2);
+    vec![
+        t.status_label(),
+        cm(t.payload_error_mean_m),
+        cm(t.payload_error_max_m),
+        cm(t.quad_error_mean_m),
+        fmt(t.min_cable_tension_n, 2),
+        fmt(t.saturated_fraction.map(|v| 100.0 * v), 1),
+        fmt(t.executed_clearance_m, 3),
+    ]
+}
+
+/// The table, one line per scene × model × variant (then one per baseline planner of
+/// the scene), aligned (text) or as Markdown.
+fn print_table(table: &BenchTable, markdown: bool, simulate: bool) {
     let others = table.compared_models();
+    let baselines = table.baselines();
     let ablation = table.is_ablation();
     let reference = table.reference();
     let mut header: Vec<String> = vec!["scene".into(), "model".into()];
@@ -447,12 +695,23 @@ fn print_table(table: &BenchTable, markdown: bool) {
     for m in &others {
         header.push(format!("% T impr. vs {m}"));
     }
+    for b in &baselines {
+        header.push(format!("% T impr. vs {}", b.label()));
+    }
     if let Some(r) = reference {
         header.push(format!("% iters vs {r}"));
     }
+    if simulate {
+        header.extend(TRACKING_COLUMNS.iter().map(|c| c.to_string()));
+    }
     let mut lines = vec![header];
-    for row in &table.rows {
-        let mut line = vec![row.scene.clone(), row.model.name().to_string()];
+    // Scene by scene: PolyFly's rows, then the baselines'.
+    let mut ordered: Vec<&RowAggregate> = Vec::new();
+    for scene in table.scenes() {
+        ordered.extend(table.all_rows().filter(|r| r.scene == scene));
+    }
+    for row in ordered {
+        let mut line = vec![row.scene.clone(), row.model_label()];
         if ablation {
             line.push(row.variant.clone());
         }
@@ -462,19 +721,32 @@ fn print_table(table: &BenchTable, markdown: bool) {
         line.push(fmt(row.mean_path_length_m, 3));
         line.push(fmt(row.mean_solve_time_s, 2));
         line.push(fmt(row.mean_iterations, 0));
+        let polyfly_row = row.model == RobotModel::PolyFly && row.planner.is_polyfly();
         for m in &others {
-            line.push(if row.model == RobotModel::PolyFly {
+            line.push(if polyfly_row {
                 signed(table.t_improvement_of(row, *m))
             } else {
                 String::new()
             });
         }
+        for b in &baselines {
+            line.push(if polyfly_row {
+                signed(table.t_improvement_over(row, b))
+            } else {
+                String::new()
+            });
+        }
         if let Some(r) = reference {
-            line.push(if row.variant == r {
+            line.push(if !row.planner.is_polyfly() {
+                String::new()
+            } else if row.variant == r {
                 "ref".into()
             } else {
                 signed(table.iteration_change_of(row))
             });
+        }
+        if simulate {
+            line.extend(tracking_cells(row));
         }
         lines.push(line);
     }
@@ -547,6 +819,42 @@ fn summary_lines(table: &BenchTable) -> Vec<String> {
                 String::new()
             } else {
                 format!("; slower on {}", slower.join(", "))
+            }
+        ));
+    }
+    for c in table.baseline_comparisons() {
+        let prefix = if c.variant.is_empty() {
+            String::new()
+        } else {
+            format!("{}: ", c.variant)
+        };
+        let slower: Vec<String> = c
+            .slower
+            .iter()
+            .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
+            .collect();
+        let label = c.baseline.label();
+        let fails: Vec<String> = table
+            .baseline_rows
+            .iter()
+            .filter(|r| r.planner == c.baseline && r.successes < r.runs.len())
+            .map(|r| format!("{} ({}/{})", r.scene, r.successes, r.runs.len()))
+            .collect();
+        out.push(format!(
+            "{prefix}T polyfly <= T {label} on {} of the {} scenes where both succeed; mean % T \
+             improvement {}{}; {label} not a success in every trial on: {}",
+            c.not_slower,
+            c.improvements.len(),
+            signed(c.mean_improvement()),
+            if slower.is_empty() {
+                String::new()
+            } else {
+                format!("; slower on {}", slower.join(", "))
+            },
+            if fails.is_empty() {
+                "none".to_string()
+            } else {
+                fails.join(", ")
             }
         ));
     }

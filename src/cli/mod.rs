@@ -186,6 +186,25 @@ enum AutoTransMarginsArg {
     Reduced,
 }
 
+impl AutoTransMarginsArg {
+    /// `published` or `reduced`.
+    fn name(self) -> &'static str {
+        match self {
+            AutoTransMarginsArg::Published => "published",
+            AutoTransMarginsArg::Reduced => "reduced",
+        }
+    }
+
+    /// AutoTrans's options at these margins.
+    fn options(self) -> polyfly::autotrans::AutoTransOptions {
+        use polyfly::autotrans::AutoTransOptions;
+        match self {
+            AutoTransMarginsArg::Published => AutoTransOptions::published(),
+            AutoTransMarginsArg::Reduced => AutoTransOptions::reduced(),
+        }
+    }
+}
+
 /// The initial-guess and warm-start flags that `plan` and `bench` share (the ablations
 /// of the paper's Tables II and III, and ours of the dual warm start); `bench` applies
 /// them to every run.
@@ -279,6 +298,19 @@ struct BenchArgs {
     /// Print the table as Markdown, with the summary and the failed runs.
     #[arg(long, conflicts_with = "json")]
     markdown: bool,
+    /// The planners, comma-separated (default polyfly): polyfly (the models ×
+    /// variants) and/or autotrans (the AutoTrans baseline, once per scene × trial and
+    /// margins). Given, every --json line says its `planner`.
+    #[arg(long, value_enum, value_name = "P,...", value_delimiter = ',')]
+    planner: Vec<PlannerArg>,
+    /// AutoTrans's margins with --planner autotrans, comma-separated (default
+    /// published,reduced): one set of AutoTrans rows per value.
+    #[arg(long, value_enum, value_name = "M,...", value_delimiter = ',')]
+    autotrans_margins: Vec<AutoTransMarginsArg>,
+    /// Fly every successful plan in closed loop on the full model (the simulator of
+    /// `polyfly simulate`, nominal: no disturbance) and add the tracking columns.
+    #[arg(long)]
+    simulate: bool,
 }
 
 #[derive(Debug, clap::Args)]

@@ -149,10 +149,31 @@ fn with_planner(summary: &PlanSummary, planner: &str, extra: Option<serde_json::
     value.to_string()
 }
 
+/// The `autotrans` object of `plan --json` (and of `bench --json` lines): AutoTrans's
+/// verdict and measurements.
+pub(super) fn autotrans_json(report: &polyfly::autotrans::AutoTransReport) -> serde_json::Value {
+    serde_json::json!({
+        "verdict": report.verdict.as_str(),
+        "lbfgs_status": report.lbfgs_status.as_str(),
+        "evaluations": report.evaluations,
+        "pieces": report.pieces,
+        "guess": report.guess,
+        "safe_margin_m": report.safe_margin,
+        "inflation_m": report.inflation,
+        "radii_m": report.radii,
+        "esdf_time_s": report.esdf_time_s,
+        "guess_time_s": report.guess_time_s,
+        "optimize_time_s": report.optimize_time_s,
+        "judge_time_s": report.judge_time_s,
+        "posing_deviation_m": report.posing_deviation_m,
+        "own_check_m": report.own_check_m,
+    })
+}
+
 /// `plan --planner autotrans`: the AutoTrans baseline on the scene, its
 /// summary (or JSON) and outputs as for the PolyFly planner.
 fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
-    use polyfly::autotrans::{plan_autotrans, AutoTransOptions};
+    use polyfly::autotrans::plan_autotrans;
     if args.starts > 1 {
         eprintln!(
             "error: --starts {} is for the polyfly planner only (not --planner autotrans)",
@@ -166,10 +187,7 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
         );
         return EXIT_INVALID;
     }
-    let opts = match args.autotrans_margins {
-        super::AutoTransMarginsArg::Published => AutoTransOptions::published(),
-        super::AutoTransMarginsArg::Reduced => AutoTransOptions::reduced(),
-    };
+    let opts = args.autotrans_margins.options();
     let (plan, report) = match plan_autotrans(scene, &opts) {
         Ok(r) => r,
         Err(e) => {
@@ -192,22 +210,7 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
         }
     }
     if args.json {
-        let extra = serde_json::json!({
-            "verdict": report.verdict.as_str(),
-            "lbfgs_status": report.lbfgs_status.as_str(),
-            "evaluations": report.evaluations,
-            "pieces": report.pieces,
-            "guess": report.guess,
-            "safe_margin_m": report.safe_margin,
-            "inflation_m": report.inflation,
-            "radii_m": report.radii,
-            "esdf_time_s": report.esdf_time_s,
-            "guess_time_s": report.guess_time_s,
-            "optimize_time_s": report.optimize_time_s,
-            "judge_time_s": report.judge_time_s,
-            "posing_deviation_m": report.posing_deviation_m,
-            "own_check_m": report.own_check_m,
-        });
+        let extra = autotrans_json(&report);
         say!(
             "{}",
             with_planner(&PlanSummary::of(&plan), "autotrans", Some(extra))
@@ -217,10 +220,7 @@ fn run_autotrans(args: &PlanArgs, scene: &Scene) -> i32 {
         say!(
             "{} · planner autotrans ({} margins: safety {:.2} m, inflation {:.2} m) · {} ({})",
             plan.scene,
-            match args.autotrans_margins {
-                super::AutoTransMarginsArg::Published => "published",
-                super::AutoTransMarginsArg::Reduced => "reduced",
-            },
+            args.autotrans_margins.name(),
             report.safe_margin,
             report.inflation,
             plan.status.as_str(),

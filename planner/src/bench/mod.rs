@@ -15,20 +15,32 @@
 //!   ([`t_improvement`]), the % change in iterations against the last variant
 //!   ([`iteration_change`]), the direction summaries and the lists of failed runs.
 //!
+//! * Baseline planners ([`BenchConfig::baselines`], e.g. AutoTrans at its published
+//!   and reduced margins) run over the same scenes and trials through the callback of
+//!   [`run_bench_planners`]; their rows ([`BenchTable::baseline_rows`]) are judged by
+//!   the same success rule, and PolyFly's % T improvement over each is
+//!   [`BenchTable::t_improvement_over`].
+//! * With [`BenchConfig::simulate`], every successful plan is flown in closed loop
+//!   on the full model ([`fly`], `polyfly_dynamics::simulate_plan`) and the rows get
+//!   tracking columns ([`TrackingAggregate`]).
+//!
 //! Trial 0 plans from the unperturbed initial guess, trial k ≥ 1 with seed k.
 
 mod ablation;
 mod record;
 mod table;
+mod tracking;
 
 use std::path::PathBuf;
 
 pub use ablation::{Ablation, AblationKey, Setting, Variant, TABLE_2_ABLATION, TABLE_3_ABLATION};
-pub use record::{Failure, FailureKind, RunId, RunMetrics, RunOutcome, RunRecord};
+pub use record::{Failure, FailureKind, PlannerId, RunId, RunMetrics, RunOutcome, RunRecord};
 pub use table::{
-    iteration_change, mean, t_improvement, BenchTable, FailureGroup, ListedRun, ModelComparison,
-    ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison, VariantSummary,
+    iteration_change, mean, t_improvement, BaselineComparison, BenchTable, FailureGroup, ListedRun,
+    ModelComparison, ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison,
+    VariantSummary,
 };
+pub use tracking::{fly, jerk_trajectory, Tracking, TrackingAggregate, SIMULATION_STATUSES};
 
 use crate::guess::GuessError;
 use crate::nlp::RobotModel;
@@ -51,7 +63,8 @@ pub struct BenchScene {
     pub scene: Scene,
 }
 
-/// What a benchmark runs: every scene × model × variant × trial, in that order.
+/// What a benchmark runs: per scene, every model × variant × trial of PolyFly's
+/// planner, then every baseline × trial, in that order.
 #[derive(Debug, Clone)]
 pub struct BenchConfig {
     /// The scenes.
@@ -66,12 +79,20 @@ pub struct BenchConfig {
     /// The options of every run; the run sets the model and the seed, then applies
     /// the variant's settings.
     pub base: PlanOptions,
+    /// Baseline planners run per scene × trial after PolyFly's runs (with the base
+    /// options, model `polyfly`, no variant); empty: PolyFly's planner only.
+    pub baselines: Vec<PlannerId>,
+    /// Fly every successful plan in closed loop with these settings (`None`: no
+    /// simulation).
+    pub simulate: Option<polyfly_dynamics::SimulationSettings>,
 }
 
 impl BenchConfig {
     /// The number of runs.
     pub fn total_runs(&self) -> usize {
-        self.scenes.len() * self.models.len() * self.variants.len() * self.trials
+        self.scenes.len()
+            * (self.models.len() * self.variants.len() + self.baselines.len())
+            * self.trials
     }
 
     /// The plan options of one run.
@@ -132,10 +153,12 @@ pub struct Quiet;
 
 impl BenchObserver for Quiet {}
 
-/// Runs every scene × model × variant × trial of `config` with `planner` and returns
-/// the table. A planner error that is the same for every trial (an invalid option, no
-/// initial guess) stops the benchmark; any other becomes a run with
-/// [`RunOutcome::Error`].
+/// Runs every scene × model × variant × trial of `config` with `planner` (PolyFly's
+/// planner) and returns the table. A planner error that is the same for every trial (an
+/// invalid option, no initial guess) stops the benchmark; any other becomes a run with
+/// [`RunOutcome::Error`]. `config.baselines` must be empty (a baseline run with this
+/// callback would be PolyFly's: it is reported as an error run instead); use
+/// [`run_bench_planners`] for them.
 pub fn run_bench<F>(
     config: &BenchConfig,
     mut planner: F,
@@ -144,9 +167,40 @@ pub fn run_bench<F>(
 where
     F: FnMut(&Scene, &PlanOptions) -> Result<Plan, RunError>,
 {
+    run_bench_planners(
+        config,
+        |scene, opts, which| {
+            if which.is_polyfly() {
+                planner(scene, opts)
+            } else {
+                Err(RunError::Other(format!(
+                    "no back end for the planner `{}`",
+                    which.label()
+                )))
+            }
+        },
+        observer,
+    )
+}
+
+/// [`run_bench`] with one callback for every planner: it gets the scene, the run's
+/// options and which planner ([`PlannerId::polyfly`] for the model × variant runs,
+/// each of `config.baselines` for theirs). Per scene, PolyFly's runs come first, then
+/// each baseline's trials.
+pub fn run_bench_planners<F>(
+    config: &BenchConfig,
+    mut planner: F,
+    observer: &mut dyn BenchObserver,
+) -> Result<BenchTable, BenchError>
+where
+    F: FnMut(&Scene, &PlanOptions, &PlannerId) -> Result<Plan, RunError>,
+{
     for (empty, what) in [
         (config.scenes.is_empty(), "no scene"),
-        (config.models.is_empty(), "no model"),
+        (
+            config.models.is_empty() && config.baselines.is_empty(),
+            "no model",
+        ),
         (config.variants.is_empty(), "no variant"),
         (config.trials == 0, "0 trials"),
     ] {
@@ -154,49 +208,70 @@ where
             return Err(BenchError::Empty(what));
         }
     }
+    let polyfly = PlannerId::polyfly();
+    let plain = Variant::plain();
     let mut rows = Vec::new();
+    let mut baseline_rows = Vec::new();
     for bench_scene in &config.scenes {
         let scene = &bench_scene.scene;
+        let mut groups: Vec<(&PlannerId, RobotModel, &Variant)> = Vec::new();
         for &model in &config.models {
             for variant in &config.variants {
-                let mut runs = Vec::with_capacity(config.trials);
-                for trial in 0..config.trials {
-                    let id = RunId {
-                        scene: scene.name.clone(),
-                        model,
-                        variant: variant.label.clone(),
-                        trial,
-                    };
-                    observer.run_started(&id);
-                    let opts = config.options(model, variant, trial);
-                    let outcome = match planner(scene, &opts) {
-                        Ok(plan) => RunOutcome::Planned(RunMetrics::of(&plan)),
-                        Err(RunError::Plan(e @ PlanError::InvalidOption { .. })) => {
-                            return Err(BenchError::InvalidOption(e))
-                        }
-                        Err(RunError::Plan(PlanError::Guess(error))) => {
-                            return Err(BenchError::Guess {
-                                path: bench_scene.path.clone(),
-                                error,
-                            })
-                        }
-                        Err(e) => RunOutcome::Error(e.to_string()),
-                    };
-                    let record = RunRecord { id, outcome };
-                    observer.run_finished(&record);
-                    runs.push(record);
-                }
-                rows.push(RowAggregate::new(
-                    scene.name.clone(),
+                groups.push((&polyfly, model, variant));
+            }
+        }
+        for baseline in &config.baselines {
+            groups.push((baseline, RobotModel::PolyFly, &plain));
+        }
+        for (which, model, variant) in groups {
+            let mut runs = Vec::with_capacity(config.trials);
+            for trial in 0..config.trials {
+                let id = RunId {
+                    scene: scene.name.clone(),
+                    planner: which.clone(),
                     model,
-                    variant.label.clone(),
-                    runs,
-                ));
+                    variant: variant.label.clone(),
+                    trial,
+                };
+                observer.run_started(&id);
+                let opts = config.options(model, variant, trial);
+                let (outcome, plan) = match planner(scene, &opts, which) {
+                    Ok(plan) => (RunOutcome::Planned(RunMetrics::of(&plan)), Some(plan)),
+                    Err(RunError::Plan(e @ PlanError::InvalidOption { .. })) => {
+                        return Err(BenchError::InvalidOption(e))
+                    }
+                    Err(RunError::Plan(PlanError::Guess(error))) => {
+                        return Err(BenchError::Guess {
+                            path: bench_scene.path.clone(),
+                            error,
+                        })
+                    }
+                    Err(e) => (RunOutcome::Error(e.to_string()), None),
+                };
+                let mut record = RunRecord {
+                    id,
+                    outcome,
+                    tracking: None,
+                };
+                if let (Some(settings), Some(plan)) = (&config.simulate, &plan) {
+                    if record.is_success() {
+                        record.tracking = Some(fly(scene, plan, settings));
+                    }
+                }
+                observer.run_finished(&record);
+                runs.push(record);
+            }
+            let row = RowAggregate::new(scene.name.clone(), model, variant.label.clone(), runs)
+                .with_planner(which.clone());
+            if which.is_polyfly() {
+                rows.push(row);
+            } else {
+                baseline_rows.push(row);
             }
         }
     }
     let variants = config.variants.iter().map(|v| v.label.clone()).collect();
-    Ok(BenchTable::new(rows, variants))
+    Ok(BenchTable::new(rows, variants).with_baselines(baseline_rows))
 }
 
 #[cfg(test)]

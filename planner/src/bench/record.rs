@@ -7,11 +7,68 @@ use crate::nlp::RobotModel;
 use crate::output::PlanSummary;
 use crate::plan::{Plan, PlanStatus};
 
-/// Which run: scene × model × variant × trial.
+/// Which planner made a run: PolyFly's NLP (the default), or a baseline planner run
+/// over the same scenes and trials (`autotrans` at its `published` or `reduced`
+/// margins; the planner crate only names it, the caller's callback runs it).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct PlannerId {
+    /// The planner (`polyfly`, `autotrans`).
+    pub name: String,
+    /// Its setting (`published`, `reduced`; empty for PolyFly).
+    pub setting: String,
+}
+
+impl PlannerId {
+    /// The name of PolyFly's own planner.
+    pub const POLYFLY: &'static str = "polyfly";
+
+    /// PolyFly's planner (the NLP of [`crate::plan::plan`]).
+    pub fn polyfly() -> Self {
+        PlannerId {
+            name: Self::POLYFLY.to_string(),
+            setting: String::new(),
+        }
+    }
+
+    /// A baseline planner and its setting.
+    pub fn baseline(name: impl Into<String>, setting: impl Into<String>) -> Self {
+        PlannerId {
+            name: name.into(),
+            setting: setting.into(),
+        }
+    }
+
+    /// Whether this is PolyFly's planner.
+    pub fn is_polyfly(&self) -> bool {
+        self.name == Self::POLYFLY
+    }
+
+    /// `polyfly`, or `NAME SETTING` (`autotrans published`): the model column of a
+    /// baseline's rows and the `% T impr. vs` column of PolyFly's.
+    pub fn label(&self) -> String {
+        if self.setting.is_empty() {
+            self.name.clone()
+        } else {
+            format!("{} {}", self.name, self.setting)
+        }
+    }
+}
+
+impl Default for PlannerId {
+    /// PolyFly's planner.
+    fn default() -> Self {
+        PlannerId::polyfly()
+    }
+}
+
+/// Which run: scene × planner × model × variant × trial.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunId {
     /// Scene name.
     pub scene: String,
+    /// The planner (PolyFly's, or a baseline: then `model` is the judge's
+    /// [`RobotModel::PolyFly`] and `variant` is empty).
+    pub planner: PlannerId,
     /// Robot model.
     pub model: RobotModel,
     /// Variant label (empty without ablations).
@@ -114,6 +171,9 @@ pub struct RunRecord {
     pub id: RunId,
     /// What it gave.
     pub outcome: RunOutcome,
+    /// The closed-loop flight of the plan (`bench --simulate`, successes only): what
+    /// it measured, or why it could not be simulated; `None` when not flown.
+    pub tracking: Option<Result<super::tracking::Tracking, String>>,
 }
 
 /// What a [`Failure`] is about.

@@ -5,7 +5,8 @@
 
 use crate::nlp::RobotModel;
 
-use super::record::{Failure, FailureKind, RunId, RunRecord};
+use super::record::{Failure, FailureKind, PlannerId, RunId, RunRecord};
+use super::tracking::TrackingAggregate;
 
 /// Mean of the finite values (`None` when there is none).
 pub fn mean(values: impl IntoIterator<Item = f64>) -> Option<f64> {
@@ -39,6 +40,11 @@ pub struct RowAggregate {
     pub mean_solve_time_s: Option<f64>,
     /// Mean iterations over all runs that planned.
     pub mean_iterations: Option<f64>,
+    /// The planner of the runs (PolyFly's unless [`RowAggregate::with_planner`]).
+    pub planner: PlannerId,
+    /// The tracking columns over the runs flown by `bench --simulate` (`None`
+    /// without a flight).
+    pub tracking: Option<TrackingAggregate>,
 }
 
 impl RowAggregate {
@@ -62,10 +68,28 @@ impl RowAggregate {
             mean_path_length_m: mean(ok().map(|m| m.path_length_m)),
             mean_solve_time_s: mean(all().map(|m| m.solve_time_s)),
             mean_iterations: mean(all().map(|m| m.iterations as f64)),
+            planner: PlannerId::polyfly(),
+            tracking: TrackingAggregate::of(&runs),
             scene: scene.into(),
             model,
             variant: variant.into(),
             runs,
+        }
+    }
+
+    /// The same row, made by `planner`.
+    pub fn with_planner(mut self, planner: PlannerId) -> Self {
+        self.planner = planner;
+        self
+    }
+
+    /// `model` for PolyFly's rows, the planner's label (`autotrans published`) for a
+    /// baseline's: the model column of the table.
+    pub fn model_label(&self) -> String {
+        if self.planner.is_polyfly() {
+            self.model.name().to_string()
+        } else {
+            self.planner.label()
         }
     }
 
@@ -126,6 +150,30 @@ pub struct ModelComparison {
 }
 
 impl ModelComparison {
+    /// The mean % T improvement over the scenes where both succeed.
+    pub fn mean_improvement(&self) -> Option<f64> {
+        mean(self.improvements.iter().map(|(_, g)| *g))
+    }
+}
+
+/// PolyFly's T against a baseline planner over the scenes where both succeed (the
+/// direction summary of Table I with AutoTrans), for PolyFly's model `polyfly` and
+/// each variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaselineComparison {
+    /// The baseline planner.
+    pub baseline: PlannerId,
+    /// PolyFly's variant label.
+    pub variant: String,
+    /// Per scene where both succeed, in scene order: the scene and the % T improvement.
+    pub improvements: Vec<(String, f64)>,
+    /// How many of those scenes have T_polyfly ≤ T_baseline.
+    pub not_slower: usize,
+    /// The others, where PolyFly is slower: the scene and the % T improvement.
+    pub slower: Vec<(String, f64)>,
+}
+
+impl BaselineComparison {
     /// The mean % T improvement over the scenes where both succeed.
     pub fn mean_improvement(&self) -> Option<f64> {
         mean(self.improvements.iter().map(|(_, g)| *g))
@@ -196,6 +244,8 @@ pub struct ListedRun {
 pub struct FailureGroup {
     /// Scene name.
     pub scene: String,
+    /// The planner.
+    pub planner: PlannerId,
     /// Robot model.
     pub model: RobotModel,
     /// Variant label.
@@ -225,7 +275,10 @@ pub struct RunList {
 
 impl RunList {
     /// The runs of `rows` that `keep` selects and that are not continuous successes.
-    fn of(rows: &[RowAggregate], keep: impl Fn(&RunRecord) -> bool) -> Self {
+    fn of<'a>(
+        rows: impl IntoIterator<Item = &'a RowAggregate>,
+        keep: impl Fn(&RunRecord) -> bool,
+    ) -> Self {
         let mut list = RunList::default();
         for row in rows {
             let first_group = list.groups.len();
@@ -244,6 +297,7 @@ impl RunList {
                     }
                     None => list.groups.push(FailureGroup {
                         scene: row.scene.clone(),
+                        planner: row.planner.clone(),
                         model: row.model,
                         variant: row.variant.clone(),
                         status: f.status,
@@ -264,17 +318,104 @@ impl RunList {
 /// their summaries are computed from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BenchTable {
-    /// One row per scene × model × variant, in run order.
+    /// One row per scene × model × variant of PolyFly's planner, in run order.
     pub rows: Vec<RowAggregate>,
     /// The variant labels in run order (the last one is the reference).
     pub variants: Vec<String>,
+    /// One row per scene × baseline planner (AutoTrans), in run order (empty
+    /// without baselines).
+    pub baseline_rows: Vec<RowAggregate>,
 }
 
 impl BenchTable {
     /// The table of these rows; `variants` are the labels in run order (one empty label
     /// without ablations).
     pub fn new(rows: Vec<RowAggregate>, variants: Vec<String>) -> Self {
-        BenchTable { rows, variants }
+        BenchTable {
+            rows,
+            variants,
+            baseline_rows: Vec::new(),
+        }
+    }
+
+    /// The same table with the rows of the baseline planners.
+    pub fn with_baselines(mut self, baseline_rows: Vec<RowAggregate>) -> Self {
+        self.baseline_rows = baseline_rows;
+        self
+    }
+
+    /// The baseline planners in first-seen order.
+    pub fn baselines(&self) -> Vec<PlannerId> {
+        let mut out: Vec<PlannerId> = Vec::new();
+        for r in &self.baseline_rows {
+            if !out.contains(&r.planner) {
+                out.push(r.planner.clone());
+            }
+        }
+        out
+    }
+
+    /// The row of a scene × baseline planner.
+    pub fn baseline_row(&self, scene: &str, baseline: &PlannerId) -> Option<&RowAggregate> {
+        self.baseline_rows
+            .iter()
+            .find(|r| r.scene == scene && &r.planner == baseline)
+    }
+
+    /// The % T improvement of a PolyFly row (model `polyfly`, any variant) over a
+    /// baseline planner on the same scene (`None` for another row, or without a
+    /// success on either side).
+    pub fn t_improvement_over(&self, row: &RowAggregate, baseline: &PlannerId) -> Option<f64> {
+        if row.model != RobotModel::PolyFly || !row.planner.is_polyfly() {
+            return None;
+        }
+        t_improvement(row, self.baseline_row(&row.scene, baseline)?)
+    }
+
+    /// PolyFly (model `polyfly`) against each baseline planner, per variant (baseline
+    /// outermost).
+    pub fn baseline_comparisons(&self) -> Vec<BaselineComparison> {
+        let scenes = self.scenes();
+        let mut out = Vec::new();
+        for baseline in self.baselines() {
+            for v in &self.variants {
+                let mut c = BaselineComparison {
+                    baseline: baseline.clone(),
+                    variant: v.clone(),
+                    improvements: Vec::new(),
+                    not_slower: 0,
+                    slower: Vec::new(),
+                };
+                for scene in &scenes {
+                    let (Some(p), Some(o)) = (
+                        self.row(scene, RobotModel::PolyFly, v),
+                        self.baseline_row(scene, &baseline),
+                    ) else {
+                        continue;
+                    };
+                    if let Some(g) = t_improvement(p, o) {
+                        if p.mean_duration_s <= o.mean_duration_s {
+                            c.not_slower += 1;
+                        } else {
+                            c.slower.push((scene.to_string(), g));
+                        }
+                        c.improvements.push((scene.to_string(), g));
+                    }
+                }
+                out.push(c);
+            }
+        }
+        out
+    }
+
+    /// Every row: PolyFly's, then the baselines'.
+    pub fn all_rows(&self) -> impl Iterator<Item = &RowAggregate> {
+        self.rows.iter().chain(&self.baseline_rows)
+    }
+
+    /// Whether some run was flown (`bench --simulate`).
+    pub fn simulated(&self) -> bool {
+        self.all_rows().any(|r| r.tracking.is_some())
     }
 
     /// Whether the variants are an ablation (more than one, or a labelled one).
@@ -289,10 +430,10 @@ impl BenchTable {
             .flatten()
     }
 
-    /// The scenes in first-seen order.
+    /// The scenes in first-seen order (PolyFly's rows, then the baselines').
     pub fn scenes(&self) -> Vec<&str> {
         let mut out: Vec<&str> = Vec::new();
-        for r in &self.rows {
+        for r in self.all_rows() {
             if !out.contains(&r.scene.as_str()) {
                 out.push(&r.scene);
             }
@@ -461,26 +602,24 @@ impl BenchTable {
 
     /// The runs that are not a success.
     pub fn failed_runs(&self) -> RunList {
-        RunList::of(&self.rows, |r| !r.is_success())
+        RunList::of(self.all_rows(), |r| !r.is_success())
     }
 
     /// The successes that collide between the knots.
     pub fn colliding_successes(&self) -> RunList {
-        RunList::of(&self.rows, RunRecord::is_success)
+        RunList::of(self.all_rows(), RunRecord::is_success)
     }
 
-    /// Every run solved or acceptable.
+    /// Every run solved or acceptable (the baselines' too).
     pub fn all_solved(&self) -> bool {
-        self.rows
-            .iter()
+        self.all_rows()
             .flat_map(|r| &r.runs)
             .all(RunRecord::is_solved)
     }
 
     /// Some run could not start (the planner returned an error).
     pub fn had_error(&self) -> bool {
-        self.rows
-            .iter()
+        self.all_rows()
             .flat_map(|r| &r.runs)
             .any(RunRecord::is_error)
     }

@@ -24,6 +24,7 @@ fn planned(
     RunRecord {
         id: RunId {
             scene: scene.into(),
+            planner: PlannerId::polyfly(),
             model,
             variant: variant.into(),
             trial,
@@ -49,6 +50,7 @@ fn planned(
             evaluation_s: iterations as f64 / 400.0,
             linear_algebra_s: Some(iterations as f64 / 400.0),
         }),
+        tracking: None,
     }
 }
 
@@ -56,11 +58,13 @@ fn error(scene: &str, model: RobotModel, variant: &str, trial: usize) -> RunReco
     RunRecord {
         id: RunId {
             scene: scene.into(),
+            planner: PlannerId::polyfly(),
             model,
             variant: variant.into(),
             trial,
         },
         outcome: RunOutcome::Error("solver setup: bad".into()),
+        tracking: None,
     }
 }
 
@@ -336,6 +340,8 @@ fn config(trials: usize) -> BenchConfig {
         variants: Variant::product(&[Ablation::parse("guess-weight=0,5").unwrap()]),
         trials,
         base: PlanOptions::default(),
+        baselines: Vec::new(),
+        simulate: None,
     }
 }
 
