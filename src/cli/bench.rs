@@ -675,7 +675,7 @@ fn tracking_cells(row: &RowAggregate) -> Vec<String> {
 /// the scene), aligned (text) or as Markdown.
 fn print_table(table: &BenchTable, markdown: bool, simulate: bool) {
     let others = table.compared_models();
-    let baselines = table.baselines();
+    let baselines = table.compared_baselines();
     let ablation = table.is_ablation();
     let reference = table.reference();
     let mut header: Vec<String> = vec!["scene".into(), "model".into()];

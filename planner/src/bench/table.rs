@@ -355,6 +355,16 @@ impl BenchTable {
         out
     }
 
+    /// The baselines PolyFly's T is compared with: every baseline when PolyFly's
+    /// model `polyfly` ran, none otherwise.
+    pub fn compared_baselines(&self) -> Vec<PlannerId> {
+        if self.models().contains(&RobotModel::PolyFly) {
+            self.baselines()
+        } else {
+            Vec::new()
+        }
+    }
+
     /// The row of a scene × baseline planner.
     pub fn baseline_row(&self, scene: &str, baseline: &PlannerId) -> Option<&RowAggregate> {
         self.baseline_rows
@@ -373,11 +383,11 @@ impl BenchTable {
     }
 
     /// PolyFly (model `polyfly`) against each baseline planner, per variant (baseline
-    /// outermost).
+    /// outermost; none when PolyFly's model `polyfly` did not run).
     pub fn baseline_comparisons(&self) -> Vec<BaselineComparison> {
         let scenes = self.scenes();
         let mut out = Vec::new();
-        for baseline in self.baselines() {
+        for baseline in self.compared_baselines() {
             for v in &self.variants {
                 let mut c = BaselineComparison {
                     baseline: baseline.clone(),

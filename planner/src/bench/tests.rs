@@ -425,3 +425,212 @@ fn an_invalid_option_or_a_missing_guess_stops_the_runner() {
     let stop = run_bench(&config(0), |_, _| unreachable!(), &mut Quiet).unwrap_err();
     assert!(matches!(stop, BenchError::Empty("0 trials")), "{stop}");
 }
+
+fn autotrans(setting: &str) -> PlannerId {
+    PlannerId::baseline("autotrans", setting)
+}
+
+/// A run of `planner` (model polyfly, no variant).
+fn baseline_run(scene: &str, planner: &PlannerId, trial: usize, t: f64, ok: bool) -> RunRecord {
+    let status = if ok { Solved } else { Infeasible };
+    let mut r = planned(scene, PolyFly, "", trial, status, t, 50, 0.1, 0.1);
+    r.id.planner = planner.clone();
+    r
+}
+
+#[test]
+fn baselines_run_after_polyfly_per_scene_and_get_their_own_rows() {
+    let mut config = config(2);
+    config.baselines = vec![autotrans("published"), autotrans("reduced")];
+    assert_eq!(config.total_runs(), 12);
+    let mut calls = Vec::new();
+    let mut log = Log::default();
+    let table = run_bench_planners(
+        &config,
+        |_, opts, which| {
+            calls.push((which.label(), opts.model, opts.seed, opts.guess_weight));
+            Err(RunError::Other("no back end".into()))
+        },
+        &mut log,
+    )
+    .unwrap();
+    assert_eq!(log.finished, 12);
+    assert_eq!(calls[7].0, "polyfly");
+    // The baselines' runs: plain options (no variant), trial k with seed k.
+    assert_eq!(
+        calls[8],
+        ("autotrans published".into(), PolyFly, None, None)
+    );
+    assert_eq!(
+        calls[9],
+        ("autotrans published".into(), PolyFly, Some(1), None)
+    );
+    assert_eq!(calls[11].0, "autotrans reduced");
+    assert_eq!(table.rows.len(), 4);
+    assert!(table.rows.iter().all(|r| r.planner.is_polyfly()));
+    assert_eq!(table.baselines(), config.baselines);
+    assert_eq!(table.baseline_rows.len(), 2);
+    assert_eq!(table.baseline_rows[1].model_label(), "autotrans reduced");
+    assert!(table.baseline_rows[0]
+        .runs
+        .iter()
+        .all(|r| r.id.variant.is_empty()));
+    // The failed runs list the baselines' too, named by planner.
+    let failed = table.failed_runs();
+    assert_eq!(failed.runs.len(), 12);
+    assert_eq!(failed.groups.last().unwrap().planner, autotrans("reduced"));
+    // Only baselines: no model is needed.
+    config.models.clear();
+    assert_eq!(config.total_runs(), 4);
+    let only = run_bench_planners(
+        &config,
+        |_, _, _| Err(RunError::Other("x".into())),
+        &mut Quiet,
+    )
+    .unwrap();
+    assert!(only.rows.is_empty() && only.baseline_rows.len() == 2);
+    assert!(only.compared_baselines().is_empty() && only.baseline_comparisons().is_empty());
+    config.baselines.clear();
+    let stop = run_bench_planners(&config, |_, _, _| unreachable!(), &mut Quiet).unwrap_err();
+    assert!(matches!(stop, BenchError::Empty("no model")), "{stop}");
+}
+
+#[test]
+fn run_bench_reports_a_baseline_it_cannot_run_as_an_error_run() {
+    let mut config = config(1);
+    config.baselines = vec![autotrans("published")];
+    let table = run_bench(&config, |_, _| Err(RunError::Other("x".into())), &mut Quiet).unwrap();
+    let RunOutcome::Error(e) = &table.baseline_rows[0].runs[0].outcome else {
+        panic!("not an error run")
+    };
+    assert!(e.contains("autotrans published"), "{e}");
+}
+
+#[test]
+fn the_improvement_over_a_baseline_compares_polyfly_with_its_rows() {
+    let (published, reduced) = (autotrans("published"), autotrans("reduced"));
+    let rows = vec![
+        RowAggregate::new(
+            "a",
+            PolyFly,
+            "",
+            vec![planned("a", PolyFly, "", 0, Solved, 4.0, 100, 0.1, 0.1)],
+        ),
+        RowAggregate::new(
+            "a",
+            Single,
+            "",
+            vec![planned("a", Single, "", 0, Solved, 4.5, 100, 0.1, 0.1)],
+        ),
+        RowAggregate::new(
+            "b",
+            PolyFly,
+            "",
+            vec![planned("b", PolyFly, "", 0, Solved, 6.0, 100, 0.1, 0.1)],
+        ),
+    ];
+    let baseline_rows = vec![
+        RowAggregate::new(
+            "a",
+            PolyFly,
+            "",
+            vec![baseline_run("a", &published, 0, 5.0, true)],
+        )
+        .with_planner(published.clone()),
+        RowAggregate::new(
+            "a",
+            PolyFly,
+            "",
+            vec![baseline_run("a", &reduced, 0, 3.0, true)],
+        )
+        .with_planner(reduced.clone()),
+        RowAggregate::new(
+            "b",
+            PolyFly,
+            "",
+            vec![baseline_run("b", &published, 0, 9.0, false)],
+        )
+        .with_planner(published.clone()),
+    ];
+    let table = BenchTable::new(rows, vec![String::new()]).with_baselines(baseline_rows);
+    // The PolyFly rows are still found by scene × model × variant.
+    let a = table.row("a", PolyFly, "").unwrap();
+    assert!(a.planner.is_polyfly());
+    assert_eq!(table.t_improvement_over(a, &published), Some(20.0));
+    assert_eq!(
+        table.t_improvement_over(a, &reduced),
+        Some(100.0 * (3.0 - 4.0) / 3.0)
+    );
+    // Not for another model's row, nor without a baseline success.
+    assert_eq!(
+        table.t_improvement_over(table.row("a", Single, "").unwrap(), &published),
+        None
+    );
+    assert_eq!(
+        table.t_improvement_over(table.row("b", PolyFly, "").unwrap(), &published),
+        None
+    );
+    let c = table.baseline_comparisons();
+    assert_eq!(c.len(), 2);
+    assert_eq!((c[0].not_slower, c[0].improvements.len()), (1, 1));
+    assert_eq!(c[1].slower.len(), 1);
+    // The baselines' runs count in the exit status.
+    assert!(!table.all_solved());
+    assert_eq!(table.failed_runs().runs[0].id.planner, published);
+    // PolyFly's own model comparison is unchanged by the baselines.
+    assert_eq!(table.compared_models(), vec![Single]);
+    assert_eq!(table.scenes(), vec!["a", "b"]);
+}
+
+/// A flight that ended `status` with a mean payload error of `mean` m.
+fn flown(status: polyfly_dynamics::SimulationStatus, mean: f64, clearance: f64) -> Tracking {
+    Tracking {
+        status,
+        flown_s: 2.0,
+        metrics: polyfly_dynamics::TrackingMetrics {
+            payload_error_mean_m: mean,
+            payload_error_max_m: 2.0 * mean,
+            payload_error_axis_mean_m: [mean / 2.0; 3],
+            quad_error_mean_m: mean,
+            quad_error_max_m: 3.0 * mean,
+            quad_error_axis_mean_m: [mean / 3.0; 3],
+            min_cable_tension_n: 10.0 * mean,
+            saturated_fraction: mean,
+            max_rotor_thrust_n: 5.0,
+            min_rotor_thrust_n: 0.5,
+        },
+        executed_clearance_m: clearance,
+        margin_m: 0.1,
+    }
+}
+
+#[test]
+fn the_tracking_columns_aggregate_the_flown_runs() {
+    use polyfly_dynamics::SimulationStatus::{Saturated, Tracked};
+    let mut runs = vec![
+        planned("a", PolyFly, "", 0, Solved, 4.0, 100, 0.1, 0.1),
+        planned("a", PolyFly, "", 1, Solved, 4.0, 100, 0.1, 0.1),
+        planned("a", PolyFly, "", 2, MaxIterations, 4.0, 100, 0.1, 0.1),
+    ];
+    assert_eq!(TrackingAggregate::of(&runs), None);
+    runs[0].tracking = Some(Ok(flown(Tracked, 0.02, 0.09)));
+    runs[1].tracking = Some(Ok(flown(Saturated, 0.04, f64::INFINITY)));
+    let row = RowAggregate::new("a", PolyFly, "", runs.clone());
+    let t = row.tracking.as_ref().unwrap();
+    assert_eq!((t.flown, t.tracked(), t.errors), (2, 1, 0));
+    assert!((t.payload_error_mean_m.unwrap() - 0.03).abs() < 1e-12);
+    assert_eq!(t.payload_error_max_m, Some(0.08));
+    assert!((t.min_cable_tension_n.unwrap() - 0.2).abs() < 1e-12);
+    // The infinite clearance (no obstacle) is left out of the minimum.
+    assert_eq!(t.executed_clearance_m, Some(0.09));
+    assert!((t.payload_error_axis_mean_m.unwrap()[2] - 0.015).abs() < 1e-12);
+    assert_eq!(t.status_label(), "tracked 1/2, saturated 1/2");
+    runs[1].tracking = Some(Err("bad plan".into()));
+    let t = TrackingAggregate::of(&runs).unwrap();
+    assert_eq!(t.status_label(), "tracked 1/2, error 1/2");
+    runs.truncate(1);
+    assert_eq!(
+        TrackingAggregate::of(&runs).unwrap().status_label(),
+        "tracked"
+    );
+}
