@@ -229,3 +229,65 @@ fn bad_files_exit_4() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn the_viewer_shows_the_flown_path_beside_the_plan() {
+    let dir = temp_dir("viewer");
+    let traj = planned().to_str().unwrap().to_string();
+    let out = polyfly(&["simulate", &traj, "--out", dir.to_str().unwrap()]);
+    assert!(matches!(out.status.code(), Some(0) | Some(3)));
+    // simulate --out: flown_view.html, the plan's viewer with the flown path.
+    let page = std::fs::read_to_string(dir.join("flown_view.html")).unwrap();
+    assert!(page.contains("with the flown path"), "title");
+    assert!(page.contains("\"flown\":{\"payload\":[["), "flown data");
+    // render --flown: the plan's view.html with the same flown path.
+    let render_dir = temp_dir("viewer-render");
+    let flown = dir.join("flown.json");
+    let out = polyfly(&[
+        "render",
+        &traj,
+        "--flown",
+        flown.to_str().unwrap(),
+        "--out",
+        render_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let view = std::fs::read_to_string(render_dir.join("view.html")).unwrap();
+    assert!(view.contains("\"flown\":{\"payload\":[["), "flown data");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&flown).unwrap()).unwrap();
+    let first = &json["payload_position"][0];
+    let start = format!(
+        "\"flown\":{{\"payload\":[[{},{},{}]",
+        first[0], first[1], first[2]
+    );
+    assert!(
+        view.contains(&start),
+        "the flown path starts where flown.json does"
+    );
+    // Without --flown the page has no flown path.
+    let plain_dir = temp_dir("viewer-plain");
+    let out = polyfly(&["render", &traj, "--out", plain_dir.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let plain = std::fs::read_to_string(plain_dir.join("view.html")).unwrap();
+    assert!(plain.contains("\"flown\":null"));
+    // A missing or malformed flown file is exit 4, naming --flown.
+    let short = dir.join("short.json");
+    std::fs::write(
+        &short,
+        r#"{"t": [0.0, 1.0], "payload_position": [[0, 0, 0]], "quad_position": []}"#,
+    )
+    .unwrap();
+    let not_json = dir.join("flown.csv");
+    for bad in [dir.join("missing.json"), short, not_json] {
+        let out = polyfly(&["render", &traj, "--flown", bad.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(4), "{stderr}");
+        assert!(stderr.contains("--flown"), "{stderr}");
+    }
+}

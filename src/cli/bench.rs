@@ -403,7 +403,8 @@ fn json_line(
     if !id.planner.is_polyfly() {
         keys.push(("autotrans_margins", id.planner.setting.clone().into()));
         keys.push(("trial", id.trial.into()));
-        keys.push(("seed", id.seed().into()));
+        // AutoTrans has no seeded perturbation: every trial is trial 0's.
+        keys.push(("seed", serde_json::Value::Null));
         if let Some(r) = report {
             keys.push(("autotrans", super::plan::autotrans_json(r)));
         }

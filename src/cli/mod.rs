@@ -323,6 +323,10 @@ struct RenderArgs {
     /// The scene file (default: the `scene_file` recorded in TRAJECTORY.json).
     #[arg(long, value_name = "SCENE")]
     scene: Option<PathBuf>,
+    /// A flown.json written by `polyfly simulate --out`: the 3-D viewer shows the flown
+    /// payload and quadrotor paths beside the plan.
+    #[arg(long, value_name = "FLOWN.json")]
+    flown: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]

@@ -1,11 +1,13 @@
-//! `polyfly render TRAJECTORY.json [--out DIR] [--scene SCENE]`: the pictures, the
-//! 3-D viewer and the ROS export of a saved plan (`polyfly-viz`).
+//! `polyfly render TRAJECTORY.json [--out DIR] [--scene SCENE] [--flown FLOWN.json]`:
+//! the pictures, the 3-D viewer (with the flown path of `polyfly simulate` beside the
+//! plan when `--flown` is given) and the ROS export of a saved plan (`polyfly-viz`).
 
-use polyfly_viz::{write_all, VizError, VizInput};
+use polyfly_viz::{write_all, FlownPath, VizError, VizInput};
 
 use super::{RenderArgs, EXIT_INVALID, EXIT_OK, EXIT_OTHER};
 
-/// Exit 0 when every file was written, 4 for an invalid scene, 1 otherwise.
+/// Exit 0 when every file was written, 4 for an invalid scene or an unreadable or
+/// invalid `--flown` file, 1 otherwise.
 pub(super) fn run(args: &RenderArgs) -> i32 {
     let out = args.out.clone().unwrap_or_else(|| {
         args.trajectory
@@ -13,7 +15,21 @@ pub(super) fn run(args: &RenderArgs) -> i32 {
             .map(|d| d.to_path_buf())
             .unwrap_or_default()
     });
+    let flown = match &args.flown {
+        Some(path) => match FlownPath::read(path) {
+            Ok(f) => Some(f),
+            Err(e) => {
+                eprintln!("error: --flown: {e}");
+                return EXIT_INVALID;
+            }
+        },
+        None => None,
+    };
     let result = VizInput::from_trajectory_file(&args.trajectory, args.scene.as_deref())
+        .map(|input| match flown {
+            Some(f) => input.with_flown(f),
+            None => input,
+        })
         .and_then(|input| write_all(&input, &out));
     match result {
         Ok(files) => {

@@ -25,6 +25,8 @@ const JSON_EVERY: usize = 10;
 pub(super) const FLOWN_CSV: &str = "flown.csv";
 /// File name of the summary and the flown trajectory (down-sampled).
 pub(super) const FLOWN_JSON: &str = "flown.json";
+/// File name of the 3-D viewer with the flown path beside the plan.
+pub(super) const FLOWN_VIEW: &str = "flown_view.html";
 
 /// Exit 0 when tracked, 3 when the flight ended slack, diverged or saturated (the
 /// outputs are still written), 4 for a bad file or flag, 1 for an I/O error.
@@ -331,6 +333,24 @@ fn write_outputs(
     for (name, svg) in super::simulate_plots::all(params, input, r)? {
         let path = dir.join(name);
         std::fs::write(&path, svg).map_err(io(&path))?;
+        files.push(path);
+    }
+
+    // The 3-D viewer of the plan with the flown path beside it (the samples of
+    // flown.json).
+    let flown_path = polyfly_viz::FlownPath {
+        t: keep.iter().map(|&i| r.samples[i].t).collect(),
+        payload_position: keep
+            .iter()
+            .map(|&i| r.samples[i].state.payload_position)
+            .collect(),
+        quad_position: keep.iter().map(|&i| r.samples[i].quad_position).collect(),
+    };
+    if !keep.is_empty() {
+        let viewer = input.clone().with_flown(flown_path);
+        let page = polyfly_viz::html::viewer_page(&viewer).map_err(|e| e.to_string())?;
+        let path = dir.join(FLOWN_VIEW);
+        std::fs::write(&path, page).map_err(io(&path))?;
         files.push(path);
     }
     Ok(files)

@@ -69,6 +69,14 @@
     }
     scene.add(polyline(data.path, 0xd62728));
     if (data.guess) { scene.add(polyline(data.guess, 0x9a9ad0)); }
+    // The flown path of a simulation (polyfly simulate), beside the plan.
+    var flownLegend = document.getElementById('flown-legend');
+    if (data.flown) {
+      scene.add(polyline(data.flown.payload, 0x9467bd));
+      scene.add(polyline(data.flown.quad, 0x17becf));
+    } else if (flownLegend) {
+      flownLegend.style.display = 'none';
+    }
     data.knots.quad_position.forEach(grow);
 
     // Start and goal markers.

@@ -8,7 +8,9 @@
 //! was made) and inlined with the page script and the data, so nothing is loaded
 //! from the network. `view.html?t=1.5` opens at t = 1.5 s, `?play=1` starts playing.
 //! The page writes its state (ready, console errors, drawn pixels) as JSON into the
-//! hidden `<pre id="polyfly-status">` for automated checks.
+//! hidden `<pre id="polyfly-status">` for automated checks. With a flown path
+//! ([`VizInput::flown`], from `polyfly simulate`) the page also draws the flown payload
+//! path (purple) and quadrotor path (cyan) beside the planned one (red).
 
 use serde::Serialize;
 
@@ -32,6 +34,14 @@ struct PageData {
     path: Vec<[f64; 3]>,
     guess: Option<Vec<[f64; 3]>>,
     knots: PageKnots,
+    flown: Option<PageFlown>,
+}
+
+/// The flown path (payload and quadrotor polylines).
+#[derive(Serialize)]
+struct PageFlown {
+    payload: Vec<[f64; 3]>,
+    quad: Vec<[f64; 3]>,
 }
 
 #[derive(Serialize)]
@@ -97,12 +107,17 @@ pub fn viewer_page(input: &VizInput) -> Result<String, VizError> {
         .map(|k| RobotBoxes::at_knot(traj, &input.robot, k))
         .collect();
     let title = format!(
-        "{} ({} model, {}), T = {:.2} s, N = {}",
+        "{} ({} model, {}), T = {:.2} s, N = {}{}",
         traj.scene,
         traj.model,
         traj.status,
         traj.duration(),
-        n
+        n,
+        if input.flown.is_some() {
+            ", with the flown path"
+        } else {
+            ""
+        }
     );
     let data = PageData {
         title: title.clone(),
@@ -128,6 +143,10 @@ pub fn viewer_page(input: &VizInput) -> Result<String, VizError> {
             quad_position: traj.quad_position.clone(),
             quad_quaternion_xyzw: traj.quad_attitude_wxyz.iter().map(|q| xyzw(*q)).collect(),
         },
+        flown: input.flown.as_ref().map(|f| PageFlown {
+            payload: f.payload_position.clone(),
+            quad: f.quad_position.clone(),
+        }),
     };
     let json = serde_json::to_string(&data).map_err(|source| VizError::Serialize {
         what: "viewer data",
@@ -153,6 +172,21 @@ pub fn viewer_page(input: &VizInput) -> Result<String, VizError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_flown_path_is_in_the_page_data() {
+        let data = PageFlown {
+            payload: vec![[0.0, 1.0, 2.0]],
+            quad: vec![[0.0, 1.0, 3.0]],
+        };
+        let json = serde_json::to_string(&data).unwrap();
+        assert_eq!(
+            json,
+            r#"{"payload":[[0.0,1.0,2.0]],"quad":[[0.0,1.0,3.0]]}"#
+        );
+        assert!(VIEWER_JS.contains("data.flown.payload") && VIEWER_JS.contains("data.flown.quad"));
+        assert!(TEMPLATE.contains("flown payload"));
+    }
 
     #[test]
     fn vendored_scripts_can_be_inlined() {

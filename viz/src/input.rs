@@ -242,6 +242,64 @@ impl From<&IterationRecord> for ConvergenceRecord {
     }
 }
 
+/// A flown path to show beside the plan in the 3-D viewer: the simulated payload and
+/// quadrotor positions over time (`polyfly simulate`'s `flown.json`, or the samples of
+/// a simulation).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+pub struct FlownPath {
+    /// Times, s (increasing).
+    pub t: Vec<f64>,
+    /// The flown payload positions, m.
+    pub payload_position: Vec<[f64; 3]>,
+    /// The flown quadrotor positions, m.
+    pub quad_position: Vec<[f64; 3]>,
+}
+
+impl FlownPath {
+    /// Reads the keys `t`, `payload_position` and `quad_position` of a `flown.json`
+    /// (written by `polyfly simulate --out`) and checks them.
+    pub fn read(path: &Path) -> Result<Self, VizError> {
+        let text = std::fs::read_to_string(path).map_err(|source| VizError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let flown: FlownPath =
+            serde_json::from_str(&text).map_err(|source| VizError::TrajectoryJson {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        flown.validate()?;
+        Ok(flown)
+    }
+
+    /// Checks the shapes (at least one sample, the same length everywhere) and that
+    /// every number is finite.
+    pub fn validate(&self) -> Result<(), VizError> {
+        let bad = |what: String| Err(VizError::BadTrajectory { what });
+        let n = self.t.len();
+        if n == 0 {
+            return bad("flown path: no sample".into());
+        }
+        if self.payload_position.len() != n || self.quad_position.len() != n {
+            return bad(format!(
+                "flown path: {n} times, {} payload and {} quadrotor positions",
+                self.payload_position.len(),
+                self.quad_position.len()
+            ));
+        }
+        let finite = self.t.iter().all(|x| x.is_finite())
+            && self
+                .payload_position
+                .iter()
+                .chain(&self.quad_position)
+                .all(|p| p.iter().all(|x| x.is_finite()));
+        if !finite {
+            return bad("flown path: a number is not finite".into());
+        }
+        Ok(())
+    }
+}
+
 /// Everything the pictures, the viewer and the export are drawn from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VizInput {
@@ -256,6 +314,8 @@ pub struct VizInput {
     /// The boxes are drawn at every `box_every`-th knot in the SVG views (and always at
     /// the last knot); 0 picks about 12 poses.
     pub box_every: usize,
+    /// A flown path the 3-D viewer shows beside the plan (`None`: the plan only).
+    pub flown: Option<FlownPath>,
 }
 
 impl VizInput {
@@ -276,7 +336,14 @@ impl VizInput {
             robot: scene.robot.params(),
             history: None,
             box_every: 0,
+            flown: None,
         }
+    }
+
+    /// The same input with a flown path for the 3-D viewer.
+    pub fn with_flown(mut self, flown: FlownPath) -> Self {
+        self.flown = Some(flown);
+        self
     }
 
     /// The input of a plan in its scene.
@@ -342,6 +409,9 @@ impl VizInput {
         self.robot.validate()?;
         for o in &self.obstacles {
             o.polytope()?;
+        }
+        if let Some(f) = &self.flown {
+            f.validate()?;
         }
         Ok(())
     }

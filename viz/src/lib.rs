@@ -43,7 +43,7 @@ pub mod svg;
 use std::path::{Path, PathBuf};
 
 pub use error::VizError;
-pub use input::{ConvergenceRecord, ObstacleShape, Trajectory, VizInput};
+pub use input::{ConvergenceRecord, FlownPath, ObstacleShape, Trajectory, VizInput};
 
 /// File name of the top view (x–y) in the output directory.
 pub const TOP_VIEW_FILE: &str = "top_view.svg";

@@ -205,3 +205,44 @@ fn viewer_loads_draws_and_moves_with_the_slider() {
     // Kept on failure (the panics above) for a look; removed when all is well.
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn viewer_with_a_flown_path_loads_without_errors() {
+    let input = common::input();
+    // A flown path a little beside the planned one (payload and quadrotor).
+    let t = input.trajectory.t.clone();
+    let payload: Vec<[f64; 3]> = input
+        .trajectory
+        .payload_position
+        .iter()
+        .map(|p| [p[0], p[1] + 0.05, p[2]])
+        .collect();
+    let quad = input.trajectory.quad_position.clone();
+    let input = input.with_flown(polyfly_viz::FlownPath {
+        t,
+        payload_position: payload,
+        quad_position: quad,
+    });
+    let dir = common::temp_dir("browser_flown");
+    write_all(&input, &dir).unwrap();
+    let page = dir.join(VIEWER_FILE);
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains("with the flown path"));
+    let (dom, _) = run_chromium(
+        &dir.join("profile_dom"),
+        &format!("file://{}", page.display()),
+        &["--dump-dom".into()],
+    );
+    let status = page_status(&dom);
+    assert_eq!(
+        status["errors"],
+        serde_json::json!([]),
+        "console errors: {status}"
+    );
+    assert_eq!(status["ready"], true, "{status}");
+    // The legend of the flown path stays visible.
+    assert!(
+        !dom.contains("id=\"flown-legend\" style=\"display: none"),
+        "legend hidden"
+    );
+}
