@@ -481,7 +481,7 @@ impl Progress {
         format!(
             "{} {}",
             row_name(&id.scene, &id.planner, id.model, &id.variant),
-            trial_label(id.trial)
+            trial_label(id)
         )
     }
 
@@ -544,10 +544,14 @@ impl BenchObserver for Progress {
     }
 }
 
-/// `trial 0 (unperturbed)` or `trial k (--seed k)`.
-fn trial_label(trial: usize) -> String {
+/// `trial 0 (unperturbed)` or `trial k (--seed k)`; for a baseline (AutoTrans has no
+/// seeded perturbation) `trial k (repeat)`.
+fn trial_label(id: &RunId) -> String {
+    let trial = id.trial;
     if trial == 0 {
         "trial 0 (unperturbed)".to_string()
+    } else if !id.planner.is_polyfly() {
+        format!("trial {trial} (repeat)")
     } else {
         format!("trial {trial} (--seed {trial})")
     }
@@ -623,7 +627,7 @@ fn print_runs(title: &str, list: &RunList, markdown: bool) {
             eprintln!(
                 "  {} {}: {}",
                 row_name(&r.id.scene, &r.id.planner, r.id.model, &r.id.variant),
-                trial_label(r.id.trial),
+                trial_label(&r.id),
                 describe(&r.failure, r.failure.value, r.failure.value)
             );
         }
