@@ -138,3 +138,76 @@ pub fn executed_clearance(
     visit(&mut fine, &mut best, &mut best_index);
     best
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simulate::{SimulationSample, SimulationStatus, TrackingMetrics};
+    use polyfly_geometry::OrientedBox;
+
+    /// A hovering state: payload at `p`, cable straight down, level attitude.
+    fn hover(p: [f64; 3]) -> FullState<f64> {
+        FullState {
+            payload_position: p,
+            payload_velocity: [0.0; 3],
+            cable_direction: [0.0, 0.0, -1.0],
+            cable_direction_rate: [0.0; 3],
+            attitude: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            body_rates: [0.0; 3],
+        }
+    }
+
+    fn flight(positions: &[[f64; 3]]) -> SimulationResult {
+        let samples: Vec<SimulationSample> = positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| SimulationSample {
+                t: i as f64 * 0.001,
+                state: hover(*p),
+                reference_payload: *p,
+                quad_position: *p,
+                reference_quad: *p,
+                tension: 1.0,
+                rotor_thrusts: [1.0; 4],
+                saturated: false,
+                disturbance_force: [0.0; 3],
+            })
+            .collect();
+        SimulationResult {
+            status: SimulationStatus::Tracked,
+            reference_duration_s: 0.001 * positions.len() as f64,
+            flown_s: 0.001 * positions.len() as f64,
+            metrics: TrackingMetrics::of(&samples),
+            samples,
+            slack: None,
+            gust: None,
+        }
+    }
+
+    #[test]
+    fn the_executed_clearance_is_the_exact_distance_at_the_closest_sample() {
+        let params = RobotParams::default();
+        // A wall 1 m beside the path at x ≥ 1 + (the widest half extent).
+        let widest = params.quad_half_extents[0]
+            .max(params.payload_half_extents[0])
+            .max(params.cable_half_extents()[0]);
+        let wall = OrientedBox::axis_aligned([1.5 + widest, 0.0, 1.0], [0.5, 5.0, 5.0])
+            .unwrap()
+            .to_polytope();
+        // The payload moves toward the wall and back; closest at sample 37 (x = 0.37).
+        let xs: Vec<[f64; 3]> = (0..60)
+            .map(|i| {
+                let x = 0.01 * (if i <= 37 { i } else { 74 - i }) as f64;
+                [x, 0.0, 1.0]
+            })
+            .collect();
+        let c = executed_clearance(&params, &flight(&xs), &[("wall".into(), wall)]);
+        assert!((c.min_m - (1.0 - 0.37)).abs() < 1e-6, "{c:?}");
+        assert!((c.time_s - 0.037).abs() < 1e-12, "{c:?}");
+        assert_eq!(c.obstacle, "wall");
+        assert_eq!(c.failures, 0);
+        // Without obstacles: +∞ and no part named.
+        let none = executed_clearance(&params, &flight(&xs), &[]);
+        assert!(none.min_m.is_infinite() && none.part.is_empty());
+    }
+}
