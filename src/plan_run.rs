@@ -1,8 +1,10 @@
 //! The checks and error messages of `polyfly plan` as library calls, shared by the
 //! command line and the Python package: the flags' range checks
 //! ([`PlanFlags::invalid`]), the size check of `--knots` ([`knots_too_large`]) and
-//! the message and class of a planner error ([`PlanFailure::of`]), and the check of
-//! `polyfly check` ([`check_scene`], [`check_line`]).
+//! the message and class of a planner error ([`PlanFailure::of`]), the check of
+//! `polyfly check` ([`check_scene`], [`check_line`]), and the AutoTrans baseline's
+//! margins ([`AutoTransMargins`]) and `autotrans` JSON object ([`autotrans_json`]) of
+//! `plan --planner autotrans` and `bench --planner autotrans`.
 
 use std::path::Path;
 
@@ -12,6 +14,64 @@ use polyfly_planner::plan::PlanError;
 use polyfly_planner::scene::{check_problem_size, GuessMethod, Scene};
 
 use crate::backend::{BackendError, SolverBackend};
+
+/// The margins of the AutoTrans baseline (`--autotrans-margins`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AutoTransMargins {
+    /// AutoTrans's published margins: 0.2 m safety margin, obstacles inflated by one
+    /// 0.1 m voxel.
+    Published,
+    /// Reduced: 0.05 m safety margin, no inflation.
+    Reduced,
+}
+
+impl AutoTransMargins {
+    /// Every value, in the order `bench --planner autotrans` runs them by default.
+    pub const ALL: [AutoTransMargins; 2] = [AutoTransMargins::Published, AutoTransMargins::Reduced];
+
+    /// `published` or `reduced`.
+    pub fn name(self) -> &'static str {
+        match self {
+            AutoTransMargins::Published => "published",
+            AutoTransMargins::Reduced => "reduced",
+        }
+    }
+
+    /// The margins named `name` (`published`, `reduced`).
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// AutoTrans's options at these margins.
+    pub fn options(self) -> polyfly_autotrans::AutoTransOptions {
+        use polyfly_autotrans::AutoTransOptions;
+        match self {
+            AutoTransMargins::Published => AutoTransOptions::published(),
+            AutoTransMargins::Reduced => AutoTransOptions::reduced(),
+        }
+    }
+}
+
+/// The `autotrans` object of `plan --json` (and of `bench --json` lines): AutoTrans's
+/// verdict and measurements.
+pub fn autotrans_json(report: &polyfly_autotrans::AutoTransReport) -> serde_json::Value {
+    serde_json::json!({
+        "verdict": report.verdict.as_str(),
+        "lbfgs_status": report.lbfgs_status.as_str(),
+        "evaluations": report.evaluations,
+        "pieces": report.pieces,
+        "guess": report.guess,
+        "safe_margin_m": report.safe_margin,
+        "inflation_m": report.inflation,
+        "radii_m": report.radii,
+        "esdf_time_s": report.esdf_time_s,
+        "guess_time_s": report.guess_time_s,
+        "optimize_time_s": report.optimize_time_s,
+        "judge_time_s": report.judge_time_s,
+        "posing_deviation_m": report.posing_deviation_m,
+        "own_check_m": report.own_check_m,
+    })
+}
 
 /// The flags of `polyfly plan` that have a range.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -15,20 +15,34 @@
 //!   ([`t_improvement`]), the % change in iterations against the last variant
 //!   ([`iteration_change`]), the direction summaries and the lists of failed runs.
 //!
+//! * Baseline planners ([`BenchConfig::baselines`], e.g. AutoTrans at its published
+//!   and reduced margins) run over the same scenes and trials through the callback of
+//!   [`run_bench_planners`]; their rows ([`BenchTable::baseline_rows`]) are judged by
+//!   the same success rule, and PolyFly's % T improvement over each is
+//!   [`BenchTable::t_improvement_over`].
+//! * With [`BenchConfig::simulate`], every successful plan is flown in closed loop
+//!   on the full model ([`fly`], `polyfly_dynamics::simulate_plan`) and the rows get
+//!   tracking columns ([`TrackingAggregate`]).
+//!
 //! Trial 0 plans from the unperturbed initial guess, trial k ≥ 1 with seed k.
 
 mod ablation;
 mod record;
 mod table;
+mod tracking;
 
 use std::path::PathBuf;
 
 pub use ablation::{Ablation, AblationKey, Setting, Variant, TABLE_2_ABLATION, TABLE_3_ABLATION};
-pub use record::{Failure, FailureKind, RunId, RunMetrics, RunOutcome, RunRecord, WireError};
-pub use table::{
-    iteration_change, mean, t_improvement, BenchTable, FailureGroup, ListedRun, ModelComparison,
-    ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison, VariantSummary,
+pub use record::{
+    Failure, FailureKind, PlannerId, RunId, RunMetrics, RunOutcome, RunRecord, WireError,
 };
+pub use table::{
+    iteration_change, mean, t_improvement, BaselineComparison, BenchTable, FailureGroup, ListedRun,
+    ModelComparison, ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison,
+    VariantSummary,
+};
+pub use tracking::{fly, jerk_trajectory, Tracking, TrackingAggregate, SIMULATION_STATUSES};
 
 use crate::guess::GuessError;
 use crate::nlp::RobotModel;
@@ -51,7 +65,8 @@ pub struct BenchScene {
     pub scene: Scene,
 }
 
-/// What a benchmark runs: every scene × model × variant × trial, in that order.
+/// What a benchmark runs: per scene, every model × variant × trial of PolyFly's
+/// planner, then every baseline × trial, in that order.
 #[derive(Debug, Clone)]
 pub struct BenchConfig {
     /// The scenes.
@@ -66,12 +81,20 @@ pub struct BenchConfig {
     /// The options of every run; the run sets the model and the seed, then applies
     /// the variant's settings.
     pub base: PlanOptions,
+    /// Baseline planners run per scene × trial after PolyFly's runs (with the base
+    /// options, model `polyfly`, no variant); empty: PolyFly's planner only.
+    pub baselines: Vec<PlannerId>,
+    /// Fly every successful plan in closed loop with these settings (`None`: no
+    /// simulation).
+    pub simulate: Option<polyfly_dynamics::SimulationSettings>,
 }
 
 impl BenchConfig {
     /// The number of runs.
     pub fn total_runs(&self) -> usize {
-        self.scenes.len() * self.models.len() * self.variants.len() * self.trials
+        self.scenes.len()
+            * (self.models.len() * self.variants.len() + self.baselines.len())
+            * self.trials
     }
 
     /// The plan options of one run.
@@ -133,14 +156,20 @@ pub struct Quiet;
 impl BenchObserver for Quiet {}
 
 /// One run of a benchmark, by position: which scene of [`BenchConfig::scenes`], which
-/// model, which variant of [`BenchConfig::variants`] and which trial. The runs of
+/// planner (PolyFly's, or a baseline of [`BenchConfig::baselines`]), which model, which
+/// variant of [`BenchConfig::variants`] and which trial. The runs of
 /// [`BenchConfig::runs`] are independent: each can be planned on its own (in another
-/// process or on another machine, as the Python sweep does) with [`run_one`], and the
-/// records put back together with [`BenchConfig::table`].
+/// process or on another machine, as the Python sweep does) with [`run_one`] (or
+/// [`run_one_planners`]), and the records put back together with
+/// [`BenchConfig::table`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RunSlot {
     /// Index into [`BenchConfig::scenes`].
     pub scene: usize,
+    /// `None` for PolyFly's planner; `Some(b)` for the baseline
+    /// [`BenchConfig::baselines`]`[b]` (then `model` is [`RobotModel::PolyFly`], the
+    /// judge's, and `variant` is 0 and unused: a baseline runs the plain options).
+    pub baseline: Option<usize>,
     /// The robot model.
     pub model: RobotModel,
     /// Index into [`BenchConfig::variants`].
@@ -150,8 +179,8 @@ pub struct RunSlot {
 }
 
 impl BenchConfig {
-    /// Every run, in the order [`run_bench`] plans them: scene × model × variant ×
-    /// trial, the scene outermost.
+    /// Every run, in the order [`run_bench`] plans them: per scene (outermost), PolyFly's
+    /// model × variant × trial, then each baseline × trial.
     pub fn runs(&self) -> Vec<RunSlot> {
         let mut out = Vec::with_capacity(self.total_runs());
         for scene in 0..self.scenes.len() {
@@ -160,6 +189,7 @@ impl BenchConfig {
                     for trial in 0..self.trials {
                         out.push(RunSlot {
                             scene,
+                            baseline: None,
                             model,
                             variant,
                             trial,
@@ -167,25 +197,59 @@ impl BenchConfig {
                     }
                 }
             }
+            for baseline in 0..self.baselines.len() {
+                for trial in 0..self.trials {
+                    out.push(RunSlot {
+                        scene,
+                        baseline: Some(baseline),
+                        model: RobotModel::PolyFly,
+                        variant: 0,
+                        trial,
+                    });
+                }
+            }
         }
         out
     }
 
-    /// The id of a run (`None` when the slot's scene or variant is not in the config).
+    /// The id of a run (`None` when the slot's scene, baseline or variant is not in the
+    /// config).
     pub fn run_id(&self, slot: &RunSlot) -> Option<RunId> {
+        let scene = self.scenes.get(slot.scene)?.scene.name.clone();
+        let (planner, variant) = match slot.baseline {
+            None => (
+                PlannerId::polyfly(),
+                self.variants.get(slot.variant)?.label.clone(),
+            ),
+            Some(b) => (self.baselines.get(b)?.clone(), Variant::plain().label),
+        };
         Some(RunId {
-            scene: self.scenes.get(slot.scene)?.scene.name.clone(),
+            scene,
+            planner,
             model: slot.model,
-            variant: self.variants.get(slot.variant)?.label.clone(),
+            variant,
             trial: slot.trial,
         })
     }
 
-    /// Checks that there is something to run.
+    /// The plan options of a run (`None` when the slot is not in the config): a
+    /// baseline's are the base options with the trial's seed, model `polyfly`, no
+    /// variant.
+    fn slot_options(&self, slot: &RunSlot) -> Option<PlanOptions> {
+        match slot.baseline {
+            None => Some(self.options(slot.model, self.variants.get(slot.variant)?, slot.trial)),
+            Some(_) => Some(self.options(RobotModel::PolyFly, &Variant::plain(), slot.trial)),
+        }
+    }
+
+    /// Checks that there is something to run (a model or a baseline is enough).
     pub fn check_not_empty(&self) -> Result<(), BenchError> {
         for (empty, what) in [
             (self.scenes.is_empty(), "no scene"),
-            (self.models.is_empty(), "no model"),
+            (
+                self.models.is_empty() && self.baselines.is_empty(),
+                "no model",
+            ),
             (self.variants.is_empty(), "no variant"),
             (self.trials == 0, "0 trials"),
         ] {
@@ -197,75 +261,111 @@ impl BenchConfig {
     }
 
     /// The table of the records of every run of [`BenchConfig::runs`], in that order
-    /// (as [`run_bench`] returns it). Records may come in any order and from
-    /// anywhere (e.g. [`RunRecord::from_wire`]): each is put in its row by its id.
+    /// (as [`run_bench`] returns it: PolyFly's rows, and the baselines' rows apart).
+    /// Records may come in any order and from anywhere (e.g.
+    /// [`RunRecord::from_wire`]): each is put in its row by its id.
     pub fn table(&self, records: Vec<RunRecord>) -> BenchTable {
-        let mut rows: Vec<RowAggregate> = Vec::new();
-        let mut grouped: Vec<Vec<Option<RunRecord>>> = Vec::new();
+        let plain = Variant::plain();
+        // (planner, model, variant) of every row, in run order.
+        let mut keys: Vec<(String, PlannerId, RobotModel, String)> = Vec::new();
+        let polyfly = PlannerId::polyfly();
         for bench_scene in &self.scenes {
+            let scene = &bench_scene.scene.name;
             for &model in &self.models {
                 for variant in &self.variants {
-                    rows.push(RowAggregate::new(
-                        bench_scene.scene.name.clone(),
-                        model,
-                        variant.label.clone(),
-                        Vec::new(),
-                    ));
-                    grouped.push(vec![None; self.trials]);
+                    keys.push((scene.clone(), polyfly.clone(), model, variant.label.clone()));
                 }
             }
+            for baseline in &self.baselines {
+                keys.push((
+                    scene.clone(),
+                    baseline.clone(),
+                    RobotModel::PolyFly,
+                    plain.label.clone(),
+                ));
+            }
         }
+        let mut grouped: Vec<Vec<Option<RunRecord>>> = vec![vec![None; self.trials]; keys.len()];
         for record in records {
             // The first row of this id whose trial is still open (a scene listed twice
             // has two rows of the same id, filled in run order).
-            let row = rows.iter().zip(&grouped).position(|(r, runs)| {
-                r.scene == record.id.scene
-                    && r.model == record.id.model
-                    && r.variant == record.id.variant
-                    && runs.get(record.id.trial).is_some_and(Option::is_none)
-            });
+            let id = &record.id;
+            let row =
+                keys.iter()
+                    .zip(&grouped)
+                    .position(|((scene, planner, model, variant), runs)| {
+                        *scene == id.scene
+                            && *planner == id.planner
+                            && *model == id.model
+                            && *variant == id.variant
+                            && runs.get(id.trial).is_some_and(Option::is_none)
+                    });
+            let trial = id.trial;
             if let Some(slot) = row
                 .and_then(|i| grouped.get_mut(i))
-                .and_then(|g| g.get_mut(record.id.trial))
+                .and_then(|g| g.get_mut(trial))
             {
                 *slot = Some(record);
             }
         }
-        let rows = rows
-            .into_iter()
-            .zip(grouped)
-            .map(|(row, runs)| {
-                RowAggregate::new(
-                    row.scene,
-                    row.model,
-                    row.variant,
-                    runs.into_iter().flatten().collect(),
-                )
-            })
-            .collect();
+        let mut rows = Vec::new();
+        let mut baseline_rows = Vec::new();
+        for ((scene, planner, model, variant), runs) in keys.into_iter().zip(grouped) {
+            let runs = runs.into_iter().flatten().collect();
+            let row = RowAggregate::new(scene, model, variant, runs);
+            if planner.is_polyfly() {
+                rows.push(row);
+            } else {
+                baseline_rows.push(row.with_planner(planner));
+            }
+        }
         let variants = self.variants.iter().map(|v| v.label.clone()).collect();
         BenchTable::new(rows, variants)
+            .with_baselines(baseline_rows)
+            .with_simulation(self.simulate.is_some())
     }
 }
 
-/// Plans one run of `config` with `planner` and returns its record. A planner
-/// error that is the same for every trial (an invalid option, no initial guess) is a
-/// [`BenchError`]; any other becomes a record with [`RunOutcome::Error`]. A slot
-/// outside the config is [`BenchError::Empty`].
+/// Plans one run of `config` with `planner` (PolyFly's planner) and returns its record
+/// ([`run_one_planners`] for a baseline's slot too). A planner error that is the
+/// same for every trial (an invalid option, no initial guess) is a [`BenchError`]; any
+/// other becomes a record with [`RunOutcome::Error`] (so does a baseline's slot, which
+/// this callback cannot run). A slot outside the config is [`BenchError::Empty`].
 pub fn run_one<F>(config: &BenchConfig, slot: &RunSlot, planner: F) -> Result<RunRecord, BenchError>
 where
     F: FnOnce(&Scene, &PlanOptions) -> Result<Plan, RunError>,
 {
-    let (Some(id), Some(bench_scene), Some(variant)) = (
+    run_one_planners(config, slot, |scene, opts, which| {
+        if which.is_polyfly() {
+            planner(scene, opts)
+        } else {
+            Err(no_back_end(which))
+        }
+    })
+}
+
+/// [`run_one`] with one callback for every planner: it gets the scene, the run's
+/// options and which planner ([`PlannerId::polyfly`], or the slot's baseline). With
+/// [`BenchConfig::simulate`], a successful plan is flown ([`fly`]) into
+/// [`RunRecord::tracking`].
+pub fn run_one_planners<F>(
+    config: &BenchConfig,
+    slot: &RunSlot,
+    planner: F,
+) -> Result<RunRecord, BenchError>
+where
+    F: FnOnce(&Scene, &PlanOptions, &PlannerId) -> Result<Plan, RunError>,
+{
+    let (Some(id), Some(bench_scene), Some(opts)) = (
         config.run_id(slot),
         config.scenes.get(slot.scene),
-        config.variants.get(slot.variant),
+        config.slot_options(slot),
     ) else {
         return Err(BenchError::Empty("no such run"));
     };
-    let opts = config.options(slot.model, variant, slot.trial);
-    let outcome = match planner(&bench_scene.scene, &opts) {
-        Ok(plan) => RunOutcome::Planned(RunMetrics::of(&plan)),
+    let scene = &bench_scene.scene;
+    let (outcome, plan) = match planner(scene, &opts, &id.planner) {
+        Ok(plan) => (RunOutcome::Planned(RunMetrics::of(&plan)), Some(plan)),
         Err(RunError::Plan(e @ PlanError::InvalidOption { .. })) => {
             return Err(BenchError::InvalidOption(e))
         }
@@ -275,22 +375,71 @@ where
                 error,
             })
         }
-        Err(e) => RunOutcome::Error(e.to_string()),
+        Err(e) => (RunOutcome::Error(e.to_string()), None),
     };
-    Ok(RunRecord { id, outcome })
+    let mut record = RunRecord {
+        id,
+        outcome,
+        tracking: None,
+    };
+    if let (Some(settings), Some(plan)) = (&config.simulate, &plan) {
+        if record.is_success() {
+            record.tracking = Some(fly(scene, plan, settings));
+        }
+    }
+    Ok(record)
 }
 
-/// Runs every scene × model × variant × trial of `config` with `planner` and returns
-/// the table. A planner error that is the same for every trial (an invalid option, no
-/// initial guess) stops the benchmark; any other becomes a run with
-/// [`RunOutcome::Error`].
+/// A callback of every planner from one of PolyFly's planner: a baseline's run is
+/// an error run (no back end for it).
+fn polyfly_only<F>(
+    mut planner: F,
+) -> impl FnMut(&Scene, &PlanOptions, &PlannerId) -> Result<Plan, RunError>
+where
+    F: FnMut(&Scene, &PlanOptions) -> Result<Plan, RunError>,
+{
+    move |scene, opts, which| {
+        if which.is_polyfly() {
+            planner(scene, opts)
+        } else {
+            Err(no_back_end(which))
+        }
+    }
+}
+
+/// The error of a baseline's run with PolyFly's callback only.
+fn no_back_end(which: &PlannerId) -> RunError {
+    RunError::Other(format!("no back end for the planner `{}`", which.label()))
+}
+
+/// Runs every scene × model × variant × trial of `config` with `planner` (PolyFly's
+/// planner) and returns the table. A planner error that is the same for every trial (an
+/// invalid option, no initial guess) stops the benchmark; any other becomes a run with
+/// [`RunOutcome::Error`]. `config.baselines` must be empty (a baseline run with this
+/// callback would be PolyFly's: it is reported as an error run instead); use
+/// [`run_bench_planners`] for them.
 pub fn run_bench<F>(
+    config: &BenchConfig,
+    planner: F,
+    observer: &mut dyn BenchObserver,
+) -> Result<BenchTable, BenchError>
+where
+    F: FnMut(&Scene, &PlanOptions) -> Result<Plan, RunError>,
+{
+    run_bench_planners(config, polyfly_only(planner), observer)
+}
+
+/// [`run_bench`] with one callback for every planner: it gets the scene, the run's
+/// options and which planner ([`PlannerId::polyfly`] for the model × variant runs,
+/// each of `config.baselines` for theirs). Per scene, PolyFly's runs come first, then
+/// each baseline's trials ([`BenchConfig::runs`]).
+pub fn run_bench_planners<F>(
     config: &BenchConfig,
     mut planner: F,
     observer: &mut dyn BenchObserver,
 ) -> Result<BenchTable, BenchError>
 where
-    F: FnMut(&Scene, &PlanOptions) -> Result<Plan, RunError>,
+    F: FnMut(&Scene, &PlanOptions, &PlannerId) -> Result<Plan, RunError>,
 {
     config.check_not_empty()?;
     let mut records = Vec::with_capacity(config.total_runs());
@@ -298,7 +447,7 @@ where
         if let Some(id) = config.run_id(&slot) {
             observer.run_started(&id);
         }
-        let record = run_one(config, &slot, &mut planner)?;
+        let record = run_one_planners(config, &slot, &mut planner)?;
         observer.run_finished(&record);
         records.push(record);
     }
