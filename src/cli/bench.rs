@@ -1,22 +1,28 @@
 //! `polyfly bench SCENE... [--model M]... [--ablation KEY=V,...]... [--table 1|2|3]
-//! [--trials T] [--json] [--markdown]`: the flags become a
-//! [`BenchConfig`](polyfly_planner::bench::BenchConfig), the library
-//! ([`polyfly_planner::bench`]) runs every scene × model × variant × trial and
-//! aggregates the paper's tables; this module draws the progress, and renders the
-//! table (text or Markdown), the direction summaries and the lists of runs, or one
-//! `plan --json` object per run.
+//! [--trials T] [--json] [--markdown] [--planner polyfly,autotrans]
+//! [--autotrans-margins published,reduced] [--simulate]`: the flags become a
+//! [`BenchRequest`] and its
+//! [`BenchConfig`](polyfly_planner::bench::BenchConfig) ([`polyfly::benchmark`]), the
+//! library ([`polyfly_planner::bench`]) runs every scene × model × variant × trial
+//! (and each baseline × trial) and aggregates the paper's tables; this module draws
+//! the progress and prints the lines [`polyfly::benchmark`] renders: the table (text
+//! or Markdown), the direction summaries and the lists of runs, or one `plan --json`
+//! object per run.
 
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use polyfly::backend::SolverBackend;
 use polyfly::benchmark::{
-    exit_code, json_line, plan_run, progress_text, report_lines, row_name, run_list_lines,
-    trial_label, BenchRequest, BenchSceneFile, BenchSetupError, CUTTING, FAILED,
+    exit_code, json_line_with, progress_text, report_lines, run_label, run_list_lines,
+    BenchPlanner, BenchPlanners, BenchRequest, BenchSceneFile, BenchSetupError, JsonKeys, CUTTING,
+    FAILED,
 };
-use polyfly_planner::bench::{run_bench, Ablation, BenchError, BenchObserver, RunId, RunRecord};
+use polyfly_planner::bench::{
+    run_bench_planners, Ablation, BenchError, BenchObserver, RunId, RunRecord,
+};
 
-use super::{model_of, BenchArgs, EXIT_INVALID, EXIT_USAGE};
+use super::{model_of, BenchArgs, PlannerArg, EXIT_INVALID, EXIT_USAGE};
 
 /// Parses `KEY=V1,V2,...` for clap; an error here is a usage error (exit 2) naming
 /// `--ablation`. Range checks (a negative weight) come later, with exit code 4.
@@ -55,6 +61,17 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
         },
         cold_duals: args.guess.cold_duals,
         safety: args.guess.safety(),
+        planners: args
+            .planner
+            .iter()
+            .map(|p| match p {
+                PlannerArg::Polyfly => BenchPlanner::Polyfly,
+                PlannerArg::Autotrans => BenchPlanner::Autotrans,
+            })
+            .collect(),
+        autotrans_margins: args.autotrans_margins.iter().map(|m| m.margins()).collect(),
+        simulate: args.simulate,
+        backend,
     };
     let config = match request.config() {
         Ok(c) => c,
@@ -66,9 +83,11 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
             };
         }
     };
-    let mut progress = Progress::new(config.total_runs() as u64, backend, args.json);
-    let planner = |scene: &_, opts: &_| plan_run(scene, opts, backend);
-    let table = match run_bench(&config, planner, &mut progress) {
+    let planners = BenchPlanners::new(backend);
+    let json = args.json.then(|| request.json_keys());
+    let mut progress = Progress::new(config.total_runs() as u64, backend, json, &planners);
+    let planner = |scene: &_, opts: &_, which: &_| planners.plan(scene, opts, which);
+    let table = match run_bench_planners(&config, planner, &mut progress) {
         Ok(t) => t,
         Err(e) => {
             progress.finish();
@@ -98,7 +117,7 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
 
 /// The progress on stderr: an indicatif bar when stderr is a terminal, otherwise one
 /// plain line per run (for logs); and the `--json` lines on stdout as the runs end.
-struct Progress {
+struct Progress<'a> {
     bar: ProgressBar,
     terminal: bool,
     /// Number of runs in all (the hidden bar does not keep it).
@@ -107,12 +126,19 @@ struct Progress {
     done: u64,
     /// The back end, named in each line.
     backend: SolverBackend,
-    /// Print each run's `plan --json` object on stdout.
-    json: bool,
+    /// Print each run's `plan --json` object on stdout, with these keys.
+    json: Option<JsonKeys>,
+    /// The planners, for the AutoTrans report of the run that just ended.
+    planners: &'a BenchPlanners,
 }
 
-impl Progress {
-    fn new(total: u64, backend: SolverBackend, json: bool) -> Self {
+impl<'a> Progress<'a> {
+    fn new(
+        total: u64,
+        backend: SolverBackend,
+        json: Option<JsonKeys>,
+        planners: &'a BenchPlanners,
+    ) -> Self {
         let terminal = std::io::stderr().is_terminal();
         let bar = if terminal {
             ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
@@ -131,16 +157,8 @@ impl Progress {
             done: 0,
             backend,
             json,
+            planners,
         }
-    }
-
-    /// `scene model [variant] trial k (...)` of a run.
-    fn what(id: &RunId) -> String {
-        format!(
-            "{} {}",
-            row_name(&id.scene, id.model, &id.variant),
-            trial_label(id.trial)
-        )
     }
 
     fn line(&self, text: &str) {
@@ -157,14 +175,15 @@ impl Progress {
     }
 }
 
-impl BenchObserver for Progress {
+impl BenchObserver for Progress<'_> {
     fn run_started(&mut self, id: &RunId) {
-        self.bar.set_message(Self::what(id));
+        self.bar.set_message(run_label(id));
     }
 
     fn run_finished(&mut self, record: &RunRecord) {
-        if self.json {
-            if let Some(line) = json_line(record) {
+        let report = self.planners.take_report();
+        if let Some(keys) = self.json {
+            if let Some(line) = json_line_with(record, keys, report.as_ref()) {
                 say!("{line}");
             }
         }

@@ -7,11 +7,68 @@ use crate::nlp::RobotModel;
 use crate::output::PlanSummary;
 use crate::plan::{Plan, PlanStatus};
 
-/// Which run: scene × model × variant × trial.
+/// Which planner made a run: PolyFly's NLP (the default), or a baseline planner run
+/// over the same scenes and trials (`autotrans` at its `published` or `reduced`
+/// margins; the planner crate only names it, the caller's callback runs it).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct PlannerId {
+    /// The planner (`polyfly`, `autotrans`).
+    pub name: String,
+    /// Its setting (`published`, `reduced`; empty for PolyFly).
+    pub setting: String,
+}
+
+impl PlannerId {
+    /// The name of PolyFly's own planner.
+    pub const POLYFLY: &'static str = "polyfly";
+
+    /// PolyFly's planner (the NLP of [`crate::plan::plan`]).
+    pub fn polyfly() -> Self {
+        PlannerId {
+            name: Self::POLYFLY.to_string(),
+            setting: String::new(),
+        }
+    }
+
+    /// A baseline planner and its setting.
+    pub fn baseline(name: impl Into<String>, setting: impl Into<String>) -> Self {
+        PlannerId {
+            name: name.into(),
+            setting: setting.into(),
+        }
+    }
+
+    /// Whether this is PolyFly's planner.
+    pub fn is_polyfly(&self) -> bool {
+        self.name == Self::POLYFLY
+    }
+
+    /// `polyfly`, or `NAME SETTING` (`autotrans published`): the model column of a
+    /// baseline's rows and the `% T impr. vs` column of PolyFly's.
+    pub fn label(&self) -> String {
+        if self.setting.is_empty() {
+            self.name.clone()
+        } else {
+            format!("{} {}", self.name, self.setting)
+        }
+    }
+}
+
+impl Default for PlannerId {
+    /// PolyFly's planner.
+    fn default() -> Self {
+        PlannerId::polyfly()
+    }
+}
+
+/// Which run: scene × planner × model × variant × trial.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunId {
     /// Scene name.
     pub scene: String,
+    /// The planner (PolyFly's, or a baseline: then `model` is the judge's
+    /// [`RobotModel::PolyFly`] and `variant` is empty).
+    pub planner: PlannerId,
     /// Robot model.
     pub model: RobotModel,
     /// Variant label (empty without ablations).
@@ -114,6 +171,9 @@ pub struct RunRecord {
     pub id: RunId,
     /// What it gave.
     pub outcome: RunOutcome,
+    /// The closed-loop flight of the plan (`bench --simulate`, successes only): what
+    /// it measured, or why it could not be simulated; `None` when not flown.
+    pub tracking: Option<Result<super::tracking::Tracking, String>>,
 }
 
 /// What a [`Failure`] is about.
@@ -256,11 +316,36 @@ fn float_bits(x: f64) -> serde_json::Value {
 
 impl RunRecord {
     /// The record as one JSON text that [`RunRecord::from_wire`] reads back
-    /// exactly (floats as their bit patterns): a run planned in another process or
-    /// on another machine (the Python sweep's Ray tasks) is returned this way and
-    /// aggregated with [`crate::bench::BenchConfig::table`].
+    /// exactly (floats as their bit patterns; the planner and the tracking of
+    /// `bench --simulate` too): a run planned in another process or on another machine
+    /// (the Python sweep's Ray tasks) is returned this way and aggregated with
+    /// [`crate::bench::BenchConfig::table`].
     pub fn to_wire(&self) -> String {
         use serde_json::json;
+        let tracking = match &self.tracking {
+            None => serde_json::Value::Null,
+            Some(Err(message)) => json!({ "error": message }),
+            Some(Ok(t)) => {
+                let m = &t.metrics;
+                let axes = |v: [f64; 3]| v.map(float_bits).to_vec();
+                json!({ "flown": {
+                    "status": t.status.as_str(),
+                    "flown_s": float_bits(t.flown_s),
+                    "payload_error_mean_m": float_bits(m.payload_error_mean_m),
+                    "payload_error_max_m": float_bits(m.payload_error_max_m),
+                    "payload_error_axis_mean_m": axes(m.payload_error_axis_mean_m),
+                    "quad_error_mean_m": float_bits(m.quad_error_mean_m),
+                    "quad_error_max_m": float_bits(m.quad_error_max_m),
+                    "quad_error_axis_mean_m": axes(m.quad_error_axis_mean_m),
+                    "min_cable_tension_n": float_bits(m.min_cable_tension_n),
+                    "saturated_fraction": float_bits(m.saturated_fraction),
+                    "max_rotor_thrust_n": float_bits(m.max_rotor_thrust_n),
+                    "min_rotor_thrust_n": float_bits(m.min_rotor_thrust_n),
+                    "executed_clearance_m": float_bits(t.executed_clearance_m),
+                    "margin_m": float_bits(t.margin_m),
+                }})
+            }
+        };
         let outcome = match &self.outcome {
             RunOutcome::Error(message) => json!({ "error": message }),
             RunOutcome::Planned(m) => json!({ "planned": {
@@ -287,15 +372,19 @@ impl RunRecord {
         };
         json!({
             "scene": self.id.scene,
+            "planner": self.id.planner.name,
+            "planner_setting": self.id.planner.setting,
             "model": self.id.model.name(),
             "variant": self.id.variant,
             "trial": self.id.trial,
             "outcome": outcome,
+            "tracking": tracking,
         })
         .to_string()
     }
 
-    /// Reads a record written by [`RunRecord::to_wire`].
+    /// Reads a record written by [`RunRecord::to_wire`] (without `planner` it is
+    /// PolyFly's, without `tracking` not flown).
     pub fn from_wire(text: &str) -> Result<RunRecord, WireError> {
         use serde_json::Value;
         let bad = |what: &str| WireError(what.to_string());
@@ -324,13 +413,70 @@ impl RunRecord {
                 .ok_or_else(|| bad(&format!("`{key}` is not a boolean")))
         };
         let model = text_of(&value, "model")?;
+        let planner = match value.get("planner").filter(|v| !v.is_null()) {
+            None => PlannerId::polyfly(),
+            Some(_) => PlannerId::baseline(
+                text_of(&value, "planner")?,
+                text_of(&value, "planner_setting")?,
+            ),
+        };
         let id = RunId {
             scene: text_of(&value, "scene")?,
+            planner,
             model: model
                 .parse()
                 .map_err(|e: crate::nlp::UnknownModel| WireError(e.to_string()))?,
             variant: text_of(&value, "variant")?,
             trial: count_of(&value, "trial")?,
+        };
+        let axes_of = |v: &Value, key: &str| -> Result<[f64; 3], WireError> {
+            let not_axes = || bad(&format!("`{key}` is not three floats' bits"));
+            let items = v.get(key).and_then(Value::as_array).ok_or_else(not_axes)?;
+            let mut out = [0.0; 3];
+            if items.len() != 3 {
+                return Err(not_axes());
+            }
+            for (x, item) in out.iter_mut().zip(items) {
+                *x = item.as_u64().map(f64::from_bits).ok_or_else(not_axes)?;
+            }
+            Ok(out)
+        };
+        let tracking = match value.get("tracking").filter(|v| !v.is_null()) {
+            None => None,
+            Some(t) => {
+                if let Some(message) = t.get("error") {
+                    let message = message
+                        .as_str()
+                        .ok_or_else(|| bad("`tracking.error` is not a string"))?;
+                    Some(Err(message.to_string()))
+                } else {
+                    let f = t
+                        .get("flown")
+                        .ok_or_else(|| bad("`tracking` is neither `error` nor `flown`"))?;
+                    let status = text_of(f, "status")?;
+                    Some(Ok(super::tracking::Tracking {
+                        status: super::tracking::SIMULATION_STATUSES
+                            .into_iter()
+                            .find(|s| s.as_str() == status)
+                            .ok_or_else(|| bad(&format!("unknown flight status `{status}`")))?,
+                        flown_s: float_of(f, "flown_s")?,
+                        metrics: polyfly_dynamics::TrackingMetrics {
+                            payload_error_mean_m: float_of(f, "payload_error_mean_m")?,
+                            payload_error_max_m: float_of(f, "payload_error_max_m")?,
+                            payload_error_axis_mean_m: axes_of(f, "payload_error_axis_mean_m")?,
+                            quad_error_mean_m: float_of(f, "quad_error_mean_m")?,
+                            quad_error_max_m: float_of(f, "quad_error_max_m")?,
+                            quad_error_axis_mean_m: axes_of(f, "quad_error_axis_mean_m")?,
+                            min_cable_tension_n: float_of(f, "min_cable_tension_n")?,
+                            saturated_fraction: float_of(f, "saturated_fraction")?,
+                            max_rotor_thrust_n: float_of(f, "max_rotor_thrust_n")?,
+                            min_rotor_thrust_n: float_of(f, "min_rotor_thrust_n")?,
+                        },
+                        executed_clearance_m: float_of(f, "executed_clearance_m")?,
+                        margin_m: float_of(f, "margin_m")?,
+                    }))
+                }
+            }
         };
         let outcome = value.get("outcome").ok_or_else(|| bad("no `outcome`"))?;
         if let Some(message) = outcome.get("error") {
@@ -340,6 +486,7 @@ impl RunRecord {
             return Ok(RunRecord {
                 id,
                 outcome: RunOutcome::Error(message.to_string()),
+                tracking,
             });
         }
         let m = outcome
@@ -382,6 +529,7 @@ impl RunRecord {
         Ok(RunRecord {
             id,
             outcome: RunOutcome::Planned(metrics),
+            tracking,
         })
     }
 }
