@@ -443,37 +443,58 @@ fn append_keys(line: String, keys: &[(&str, serde_json::Value)]) -> String {
     out
 }
 
+/// The numbers of one flight as `simulate --json` prints them (and the `simulation`
+/// object of `bench --simulate --json`): status, time flown, the tracking errors
+/// (mean, max, per-axis means, as in Table IV), tension, saturation, rotor thrusts and
+/// the executed clearance (non-finite numbers as `null`).
+pub fn flight_json(
+    status: &str,
+    flown_s: f64,
+    m: &polyfly_dynamics::TrackingMetrics,
+    executed_clearance_m: f64,
+) -> serde_json::Map<String, serde_json::Value> {
+    use serde_json::{json, Value};
+    let num = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    let value = json!({
+        "status": status,
+        "flown_s": flown_s,
+        "payload_error_mean_m": m.payload_error_mean_m,
+        "payload_error_max_m": m.payload_error_max_m,
+        "payload_error_mean_x_m": m.payload_error_axis_mean_m[0],
+        "payload_error_mean_y_m": m.payload_error_axis_mean_m[1],
+        "payload_error_mean_z_m": m.payload_error_axis_mean_m[2],
+        "quad_error_mean_m": m.quad_error_mean_m,
+        "quad_error_max_m": m.quad_error_max_m,
+        "quad_error_mean_x_m": m.quad_error_axis_mean_m[0],
+        "quad_error_mean_y_m": m.quad_error_axis_mean_m[1],
+        "quad_error_mean_z_m": m.quad_error_axis_mean_m[2],
+        "min_cable_tension_n": num(m.min_cable_tension_n),
+        "saturated_fraction": m.saturated_fraction,
+        "max_rotor_thrust_n": num(m.max_rotor_thrust_n),
+        "min_rotor_thrust_n": num(m.min_rotor_thrust_n),
+        "executed_min_clearance_m": num(executed_clearance_m),
+    });
+    if let Value::Object(map) = value {
+        map
+    } else {
+        serde_json::Map::new()
+    }
+}
+
 /// The `simulation` object of a `bench --simulate --json` line: the numbers of
 /// `simulate --json` (`null` for a run not flown, `{"error": ...}` for one that could
 /// not be simulated).
 pub fn simulation_json(tracking: Option<&Result<Tracking, String>>) -> serde_json::Value {
     use serde_json::{json, Value};
-    let num = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
     match tracking {
         None => Value::Null,
         Some(Err(e)) => json!({ "error": e }),
-        Some(Ok(t)) => {
-            let m = &t.metrics;
-            json!({
-                "status": t.status.as_str(),
-                "flown_s": t.flown_s,
-                "payload_error_mean_m": m.payload_error_mean_m,
-                "payload_error_max_m": m.payload_error_max_m,
-                "payload_error_mean_x_m": m.payload_error_axis_mean_m[0],
-                "payload_error_mean_y_m": m.payload_error_axis_mean_m[1],
-                "payload_error_mean_z_m": m.payload_error_axis_mean_m[2],
-                "quad_error_mean_m": m.quad_error_mean_m,
-                "quad_error_max_m": m.quad_error_max_m,
-                "quad_error_mean_x_m": m.quad_error_axis_mean_m[0],
-                "quad_error_mean_y_m": m.quad_error_axis_mean_m[1],
-                "quad_error_mean_z_m": m.quad_error_axis_mean_m[2],
-                "min_cable_tension_n": num(m.min_cable_tension_n),
-                "saturated_fraction": m.saturated_fraction,
-                "max_rotor_thrust_n": num(m.max_rotor_thrust_n),
-                "min_rotor_thrust_n": num(m.min_rotor_thrust_n),
-                "executed_min_clearance_m": num(t.executed_clearance_m),
-            })
-        }
+        Some(Ok(t)) => Value::Object(flight_json(
+            t.status.as_str(),
+            t.flown_s,
+            &t.metrics,
+            t.executed_clearance_m,
+        )),
     }
 }
 

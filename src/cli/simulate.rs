@@ -167,14 +167,6 @@ fn jerk_trajectory(t: &Trajectory) -> Result<JerkTrajectory, polyfly_dynamics::D
 }
 
 /// A finite number, or `null` (JSON has no infinities).
-fn num(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
-}
-
 /// The `--json` object (also the `summary` of `flown.json`).
 fn summary_json(
     args: &SimulateArgs,
@@ -183,30 +175,14 @@ fn summary_json(
     r: &SimulationResult,
     c: &ExecutedClearance,
 ) -> Value {
-    let m = &r.metrics;
     let d = &settings.disturbances;
-    json!({
+    let mut out =
+        polyfly::benchmark::flight_json(r.status.as_str(), r.flown_s, &r.metrics, c.min_m);
+    let more = json!({
         "trajectory": args.trajectory.display().to_string(),
         "scene": traj.scene,
         "model": traj.model,
-        "status": r.status.as_str(),
         "duration_s": r.reference_duration_s,
-        "flown_s": r.flown_s,
-        "payload_error_mean_m": m.payload_error_mean_m,
-        "payload_error_max_m": m.payload_error_max_m,
-        "payload_error_mean_x_m": m.payload_error_axis_mean_m[0],
-        "payload_error_mean_y_m": m.payload_error_axis_mean_m[1],
-        "payload_error_mean_z_m": m.payload_error_axis_mean_m[2],
-        "quad_error_mean_m": m.quad_error_mean_m,
-        "quad_error_max_m": m.quad_error_max_m,
-        "quad_error_mean_x_m": m.quad_error_axis_mean_m[0],
-        "quad_error_mean_y_m": m.quad_error_axis_mean_m[1],
-        "quad_error_mean_z_m": m.quad_error_axis_mean_m[2],
-        "min_cable_tension_n": num(m.min_cable_tension_n),
-        "saturated_fraction": m.saturated_fraction,
-        "max_rotor_thrust_n": num(m.max_rotor_thrust_n),
-        "min_rotor_thrust_n": num(m.min_rotor_thrust_n),
-        "executed_min_clearance_m": num(c.min_m),
         "executed_clearance_part": if c.min_m.is_finite() { json!(c.part) } else { Value::Null },
         "executed_clearance_obstacle": if c.min_m.is_finite() { json!(c.obstacle) } else { Value::Null },
         "executed_clearance_time_s": if c.min_m.is_finite() { json!(c.time_s) } else { Value::Null },
@@ -220,7 +196,11 @@ fn summary_json(
         "offset_m": d.initial_offset,
         "seed": d.seed,
         "smooth_jerk": settings.smooth_jerk,
-    })
+    });
+    if let Value::Object(more) = more {
+        out.extend(more);
+    }
+    Value::Object(out)
 }
 
 /// The header of `flown.csv`, `t` first.
