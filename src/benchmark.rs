@@ -856,11 +856,11 @@ pub fn summary_lines(table: &BenchTable) -> Vec<String> {
             .iter()
             .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
             .collect();
-        let label = c.baseline.label();
+        let label = c.other.label();
         let fails: Vec<String> = table
             .baseline_rows
             .iter()
-            .filter(|r| r.planner == c.baseline && r.successes < r.runs.len())
+            .filter(|r| r.planner == c.other && r.successes < r.runs.len())
             .map(|r| format!("{} ({}/{})", r.scene, r.successes, r.runs.len()))
             .collect();
         out.push(format!(

@@ -39,8 +39,8 @@ pub use record::{
 };
 pub use table::{
     iteration_change, mean, t_improvement, BaselineComparison, BenchTable, FailureGroup, ListedRun,
-    ModelComparison, ModelVariantReport, RowAggregate, RunList, SceneCount, VariantComparison,
-    VariantSummary,
+    ModelComparison, ModelVariantReport, RowAggregate, RunList, SceneCount, TimeComparison,
+    VariantComparison, VariantSummary,
 };
 pub use tracking::{fly, jerk_trajectory, Tracking, TrackingAggregate, SIMULATION_STATUSES};
 

@@ -133,13 +133,13 @@ pub struct SceneCount {
     pub runs: usize,
 }
 
-/// PolyFly's T against another model, over the scenes where both succeed (Table I's
-/// direction summary), for one variant.
+/// PolyFly's T against another model or planner (`other`), over the scenes where both
+/// succeed, for one of PolyFly's variants: the direction summaries of Table I.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ModelComparison {
-    /// The other model.
-    pub other: RobotModel,
-    /// The variant label.
+pub struct TimeComparison<O> {
+    /// The other model ([`ModelComparison`]) or baseline planner ([`BaselineComparison`]).
+    pub other: O,
+    /// PolyFly's variant label.
     pub variant: String,
     /// Per scene where both succeed, in scene order: the scene and the % T improvement.
     pub improvements: Vec<(String, f64)>,
@@ -149,36 +149,19 @@ pub struct ModelComparison {
     pub slower: Vec<(String, f64)>,
 }
 
-impl ModelComparison {
+impl<O> TimeComparison<O> {
     /// The mean % T improvement over the scenes where both succeed.
     pub fn mean_improvement(&self) -> Option<f64> {
         mean(self.improvements.iter().map(|(_, g)| *g))
     }
 }
 
-/// PolyFly's T against a baseline planner over the scenes where both succeed (the
-/// direction summary of Table I with AutoTrans), for PolyFly's model `polyfly` and
-/// each variant.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BaselineComparison {
-    /// The baseline planner.
-    pub baseline: PlannerId,
-    /// PolyFly's variant label.
-    pub variant: String,
-    /// Per scene where both succeed, in scene order: the scene and the % T improvement.
-    pub improvements: Vec<(String, f64)>,
-    /// How many of those scenes have T_polyfly ≤ T_baseline.
-    pub not_slower: usize,
-    /// The others, where PolyFly is slower: the scene and the % T improvement.
-    pub slower: Vec<(String, f64)>,
-}
+/// PolyFly's T against another robot model (PolySingle, the orientation-agnostic
+/// ablation).
+pub type ModelComparison = TimeComparison<RobotModel>;
 
-impl BaselineComparison {
-    /// The mean % T improvement over the scenes where both succeed.
-    pub fn mean_improvement(&self) -> Option<f64> {
-        mean(self.improvements.iter().map(|(_, g)| *g))
-    }
-}
+/// PolyFly's T (model `polyfly`) against a baseline planner (AutoTrans).
+pub type BaselineComparison = TimeComparison<PlannerId>;
 
 /// Per model and variant: the scenes not solved in every trial and the scenes with
 /// successes that collide between the knots (Table II's direction summary).
@@ -400,7 +383,7 @@ impl BenchTable {
         for baseline in self.compared_baselines() {
             for v in &self.variants {
                 let mut c = BaselineComparison {
-                    baseline: baseline.clone(),
+                    other: baseline.clone(),
                     variant: v.clone(),
                     improvements: Vec::new(),
                     not_slower: 0,
