@@ -303,3 +303,62 @@ fn maximisation_reports_the_model_objective_and_ampl_duals() {
     assert!((nums[8] + 2.0).abs() < 1e-6, "dual {}", nums[8]);
     assert!((nums[9] - 2.0).abs() < 1e-7, "x {}", nums[9]);
 }
+
+/// A gzip-compressed `.nl` file is read as it is (the stub finds `STUB.nl.gz`, the `.sol`
+/// goes beside it); `compare` grades against the folder's `reference.json`, says which
+/// runs miss the reference, and checks `--time-limit`.
+#[test]
+fn gzip_files_and_compare_against_a_reference() {
+    let dir = workdir("gz", &[]);
+    let large = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/nl_large");
+    std::fs::copy(large.join("mm_aug3d.nl.gz"), dir.join("mm_aug3d.nl.gz")).unwrap();
+    let stub = dir.join("mm_aug3d");
+    let out = exe().arg(&stub).arg("--json").output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+    let j = json_of(&out);
+    assert_eq!(j["problem"], "mm_aug3d");
+    assert!(
+        (j["objective"].as_f64().unwrap() - 554.067726).abs() < 1e-3,
+        "{j}"
+    );
+    assert!(
+        dir.join("mm_aug3d.sol").exists(),
+        "the .sol beside the .nl.gz"
+    );
+
+    // a reference that the run meets, and a second file whose reference it misses
+    std::fs::copy(large.join("mm_aug3dc.nl.gz"), dir.join("mm_aug3dc.nl.gz")).unwrap();
+    let reference = serde_json::json!({
+        "mm_aug3d": {"f_ref": 554.067726, "tol": 0.0055},
+        "mm_aug3dc": {"f_ref": 1.0, "tol": 1e-5},
+    });
+    std::fs::write(dir.join("reference.json"), reference.to_string()).unwrap();
+    let out = exe()
+        .args(["compare", dir.to_str().unwrap(), "--time-limit", "30"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    assert!(text.contains("graded"), "{text}");
+    assert!(
+        text.contains("| mm_aug3d | solved |") && text.contains("| yes |"),
+        "{text}"
+    );
+    assert!(
+        text.contains("**no**"),
+        "mm_aug3dc misses its reference: {text}"
+    );
+    assert!(
+        text.contains("polyfly: 1 of 2 solved by the grading rule of reference.json"),
+        "{text}"
+    );
+
+    for bad in ["-1", "0", "nan"] {
+        let out = exe()
+            .args(["compare", dir.to_str().unwrap(), "--time-limit", bad])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "--time-limit {bad}: {out:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
