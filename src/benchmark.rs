@@ -815,47 +815,42 @@ pub fn table_lines(table: &BenchTable, markdown: bool) -> Vec<String> {
     out
 }
 
+/// One direction summary: "[variant: ]T polyfly <= T `other` on K of the N scenes where
+/// both succeed; mean % T improvement G[; slower on ...]".
+fn t_comparison_line<O>(c: &polyfly_planner::bench::TimeComparison<O>, other: &str) -> String {
+    let prefix = if c.variant.is_empty() {
+        String::new()
+    } else {
+        format!("{}: ", c.variant)
+    };
+    let slower: Vec<String> = c
+        .slower
+        .iter()
+        .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
+        .collect();
+    format!(
+        "{prefix}T polyfly <= T {other} on {} of the {} scenes where both succeed; mean % T \
+         improvement {}{}",
+        c.not_slower,
+        c.improvements.len(),
+        signed(c.mean_improvement()),
+        if slower.is_empty() {
+            String::new()
+        } else {
+            format!("; slower on {}", slower.join(", "))
+        }
+    )
+}
+
 /// The direction summaries under the table: PolyFly's T against each other model
 /// (Table I), per variant the scenes that do not always succeed (Table II), and the
 /// mean change in iterations of each variant against the last one (Table III).
 pub fn summary_lines(table: &BenchTable) -> Vec<String> {
     let mut out = Vec::new();
     for c in table.model_comparisons() {
-        let prefix = if c.variant.is_empty() {
-            String::new()
-        } else {
-            format!("{}: ", c.variant)
-        };
-        let slower: Vec<String> = c
-            .slower
-            .iter()
-            .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
-            .collect();
-        out.push(format!(
-            "{prefix}T polyfly <= T {} on {} of the {} scenes where both succeed; mean % T \
-             improvement {}{}",
-            c.other,
-            c.not_slower,
-            c.improvements.len(),
-            signed(c.mean_improvement()),
-            if slower.is_empty() {
-                String::new()
-            } else {
-                format!("; slower on {}", slower.join(", "))
-            }
-        ));
+        out.push(t_comparison_line(&c, &c.other.to_string()));
     }
     for c in table.baseline_comparisons() {
-        let prefix = if c.variant.is_empty() {
-            String::new()
-        } else {
-            format!("{}: ", c.variant)
-        };
-        let slower: Vec<String> = c
-            .slower
-            .iter()
-            .map(|(scene, g)| format!("{scene} ({g:+.2} %)"))
-            .collect();
         let label = c.other.label();
         let fails: Vec<String> = table
             .baseline_rows
@@ -864,16 +859,8 @@ pub fn summary_lines(table: &BenchTable) -> Vec<String> {
             .map(|r| format!("{} ({}/{})", r.scene, r.successes, r.runs.len()))
             .collect();
         out.push(format!(
-            "{prefix}T polyfly <= T {label} on {} of the {} scenes where both succeed; mean % T \
-             improvement {}{}; {label} not a success in every trial on: {}",
-            c.not_slower,
-            c.improvements.len(),
-            signed(c.mean_improvement()),
-            if slower.is_empty() {
-                String::new()
-            } else {
-                format!("; slower on {}", slower.join(", "))
-            },
+            "{}; {label} not a success in every trial on: {}",
+            t_comparison_line(&c, &label),
             if fails.is_empty() {
                 "none".to_string()
             } else {

@@ -150,6 +150,37 @@ pub struct TimeComparison<O> {
 }
 
 impl<O> TimeComparison<O> {
+    /// The comparison with `other` for PolyFly's `variant` from, per scene in order, the
+    /// scene, PolyFly's row and the other's row (a scene counts where both rows exist
+    /// and both have a mean T).
+    fn over<'a>(
+        other: O,
+        variant: &str,
+        rows: impl Iterator<Item = (&'a str, Option<&'a RowAggregate>, Option<&'a RowAggregate>)>,
+    ) -> Self {
+        let mut c = TimeComparison {
+            other,
+            variant: variant.to_string(),
+            improvements: Vec::new(),
+            not_slower: 0,
+            slower: Vec::new(),
+        };
+        for (scene, polyfly, theirs) in rows {
+            let (Some(p), Some(o)) = (polyfly, theirs) else {
+                continue;
+            };
+            if let Some(g) = t_improvement(p, o) {
+                if p.mean_duration_s <= o.mean_duration_s {
+                    c.not_slower += 1;
+                } else {
+                    c.slower.push((scene.to_string(), g));
+                }
+                c.improvements.push((scene.to_string(), g));
+            }
+        }
+        c
+    }
+
     /// The mean % T improvement over the scenes where both succeed.
     pub fn mean_improvement(&self) -> Option<f64> {
         mean(self.improvements.iter().map(|(_, g)| *g))
@@ -382,30 +413,14 @@ impl BenchTable {
         let mut out = Vec::new();
         for baseline in self.compared_baselines() {
             for v in &self.variants {
-                let mut c = BaselineComparison {
-                    other: baseline.clone(),
-                    variant: v.clone(),
-                    improvements: Vec::new(),
-                    not_slower: 0,
-                    slower: Vec::new(),
-                };
-                for scene in &scenes {
-                    let (Some(p), Some(o)) = (
+                let pairs = scenes.iter().map(|scene| {
+                    (
+                        *scene,
                         self.row(scene, RobotModel::PolyFly, v),
                         self.baseline_row(scene, &baseline),
-                    ) else {
-                        continue;
-                    };
-                    if let Some(g) = t_improvement(p, o) {
-                        if p.mean_duration_s <= o.mean_duration_s {
-                            c.not_slower += 1;
-                        } else {
-                            c.slower.push((scene.to_string(), g));
-                        }
-                        c.improvements.push((scene.to_string(), g));
-                    }
-                }
-                out.push(c);
+                    )
+                });
+                out.push(TimeComparison::over(baseline.clone(), v, pairs));
             }
         }
         out
@@ -503,30 +518,14 @@ impl BenchTable {
         let mut out = Vec::new();
         for other in self.compared_models() {
             for v in &self.variants {
-                let mut c = ModelComparison {
-                    other,
-                    variant: v.clone(),
-                    improvements: Vec::new(),
-                    not_slower: 0,
-                    slower: Vec::new(),
-                };
-                for scene in &scenes {
-                    let (Some(p), Some(o)) = (
+                let pairs = scenes.iter().map(|scene| {
+                    (
+                        *scene,
                         self.row(scene, RobotModel::PolyFly, v),
                         self.row(scene, other, v),
-                    ) else {
-                        continue;
-                    };
-                    if let Some(g) = t_improvement(p, o) {
-                        if p.mean_duration_s <= o.mean_duration_s {
-                            c.not_slower += 1;
-                        } else {
-                            c.slower.push((scene.to_string(), g));
-                        }
-                        c.improvements.push((scene.to_string(), g));
-                    }
-                }
-                out.push(c);
+                    )
+                });
+                out.push(TimeComparison::over(other, v, pairs));
             }
         }
         out
