@@ -7,7 +7,7 @@
 
 mod nl_grading;
 
-use nl_grading::{grade, reference, solve};
+use nl_grading::{grade, reference, solve, solve_with};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -122,5 +122,61 @@ fn soft_restoration_steps_stand_in_for_the_restoration_phase_when_enabled() {
     assert!(
         on.matches('R').count() < off.matches('R').count(),
         "restoration phases with the soft phase: {on}"
+    );
+}
+
+/// The adaptive μ strategy with the quality-function oracle (Nocedal, Wächter &
+/// Waltz 2009) on the 65 visible problems: all solved to the reference, in fewer
+/// iterations than Ipopt 3.14's (geometric mean of the ratios; measured 0.892, the
+/// monotone default 1.038), and QBORE3D, where the monotone update crawls (174
+/// iterations), in fewer than half as many.
+#[test]
+fn quality_function_oracle_solves_every_visible_problem_in_fewer_iterations_than_ipopt() {
+    use polyfly::solver::{MuOracle, MuStrategy};
+    let adaptive = |s: &mut polyfly::solver::Settings| {
+        s.mu_strategy = MuStrategy::Adaptive;
+        s.mu_oracle = MuOracle::QualityFunction;
+    };
+    let dir = data_dir();
+    let refs = reference(&dir);
+    let mut failures = Vec::new();
+    let (mut log_ratio, mut compared) = (0.0, 0usize);
+    for (name, entry) in &refs {
+        let path = dir.join(format!("{name}.nl"));
+        match solve_with(&path, adaptive) {
+            Ok((r, obj, viol)) => {
+                if let Some(ipopt) = entry["ipopt_iterations"].as_u64() {
+                    log_ratio += (r.iterations.max(1) as f64 / ipopt.max(1) as f64).ln();
+                    compared += 1;
+                }
+                if let Err(e) = grade(name, &r, obj, viol, entry) {
+                    failures.push(e);
+                }
+            }
+            Err(e) => failures.push(format!("{name}: {e}")),
+        }
+    }
+    assert_eq!(
+        compared,
+        refs.len(),
+        "every problem has Ipopt's iteration count"
+    );
+    let ratio = (log_ratio / compared as f64).exp();
+    println!(
+        "quality function: {} of {} solved, iterations {ratio:.3}× Ipopt's",
+        refs.len() - failures.len(),
+        refs.len()
+    );
+    assert!(failures.is_empty(), "not solved:\n{}", failures.join("\n"));
+    assert!(
+        ratio <= 1.0,
+        "geometric-mean iterations {ratio:.3}× Ipopt's"
+    );
+    let qbore3d = dir.join("mm_qbore3d.nl");
+    let monotone = solve(&qbore3d).unwrap().0.iterations;
+    let oracle = solve_with(&qbore3d, adaptive).unwrap().0.iterations;
+    assert!(
+        2 * oracle < monotone,
+        "QBORE3D: {oracle} iterations with the oracle, {monotone} monotone"
     );
 }

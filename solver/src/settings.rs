@@ -29,6 +29,11 @@ pub enum MuOracle {
     Probing,
     /// LOQO's rule σ = 0.1 · min(0.05 (1 − ξ)/ξ, 2)³ with ξ = min(x_i z_i)/avg.
     Loqo,
+    /// Nocedal, Wächter & Waltz's quality function: σ minimizes the linearized KKT
+    /// error (squared 2-norms per entry of dual and primal infeasibility, and of the
+    /// complementarity products) after the fraction-to-boundary step of the
+    /// direction for μ = σ·avg, found by a golden-section search.
+    QualityFunction,
 }
 
 /// Globalization of the adaptive μ strategy (when to fall back to monotone mode).
@@ -248,9 +253,10 @@ enum_option!(MuStrategy, "monotone or adaptive", {
     "monotone" => Monotone,
     "adaptive" => Adaptive,
 });
-enum_option!(MuOracle, "probing or loqo (quality-function is not implemented)", {
+enum_option!(MuOracle, "probing, loqo or quality-function", {
     "probing" => Probing,
     "loqo" => Loqo,
+    "quality-function" => QualityFunction,
 });
 enum_option!(AdaptiveMuGlobalization, "obj-constr-filter, kkt-error or never-monotone-mode", {
     "obj-constr-filter" => ObjConstrFilter,
@@ -489,6 +495,11 @@ settings_table! {
     sigma_max: f64 = 100.0, OptionRange::Positive, "Ipopt `sigma_max`";
     /// Smallest σ of the oracles.
     sigma_min: f64 = 1e-6, OptionRange::Positive, "Ipopt `sigma_min`";
+    /// Golden-section steps of the quality-function oracle.
+    quality_function_max_section_steps: usize = 8, OptionRange::Any, "Ipopt `quality_function_max_section_steps`";
+    /// The quality-function oracle's search stops when its σ interval is narrower
+    /// than this times its upper end.
+    quality_function_section_sigma_tol: f64 = 1e-2, OptionRange::Open01, "Ipopt `quality_function_section_sigma_tol`";
     /// Upper bound of μ = this × initial average complementarity.
     mu_max_fact: f64 = 1e3, OptionRange::Positive, "Ipopt `mu_max_fact`";
     /// Absolute upper bound of μ.
@@ -640,6 +651,20 @@ settings_table! {
     /// 1.46 instead of 1.68 factorizations per iteration, 2641 instead of 2581
     /// iterations in all, the 65 `.nl` problems all solved either way).
     unperturbed_probe_gap_max: usize = 32, OptionRange::AtLeast(1.0), "not in Ipopt";
+    /// The inertia-free curvature test of Chiang & Zavala (2016): when > 0, a
+    /// factorization with the wrong inertia (but no zero pivot) is still used if
+    /// its search direction `d = (dx, ds)` has curvature
+    /// `dᵀ(W + Σ + δw I)d ≥ neg_curv_test_tol · dᵀd`; only otherwise does δw grow.
+    /// Saves the factorizations of Algorithm IC where the Hessian is indefinite but
+    /// the Newton step is a descent step, and is not fooled by a pivot sign that
+    /// round-off flipped. Costs one solve per wrong inertia. 0 disables (Ipopt's
+    /// default); Ipopt recommends 1e-12 to 1e-11 when it is used. Not used while
+    /// the adaptive μ oracle chooses μ from the factorization.
+    neg_curv_test_tol: f64 = 0.0, OptionRange::NonNegative, "Chiang & Zavala 2016 (α_n), Ipopt `neg_curv_test_tol`";
+    /// Whether the curvature test counts the primal regularization δw in
+    /// `dᵀ(W + Σ + δw I)d` (Chiang & Zavala's test) or leaves it out (Ipopt's
+    /// `no`: `dᵀ(W + Σ)d`).
+    neg_curv_test_reg: bool = true, OptionRange::Any, "Chiang & Zavala 2016, Ipopt `neg_curv_test_reg`";
     /// δ̄c. The factorization always keeps at least this on the constraint diagonal
     /// (faer does not pivot across the tree).
     jacobian_regularization_value: f64 = 1e-8, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄c), Ipopt `jacobian_regularization_value`";

@@ -589,3 +589,65 @@ fn bad_options_are_errors_naming_the_option_not_panics() {
         Ok(_) => panic!("accepted residual_ratio_singular = -1"),
     }
 }
+
+/// min (x0 − 1)² − 10 (x1 − 0.5)² with 0 ≤ x1 ≤ 1, from (0, 0.5): the Hessian has a
+/// negative eigenvalue (−20) that the barrier's Σ (4 at the start) does not cover, so
+/// the KKT matrix has the wrong inertia at δw = 0, but the Newton step moves x0 only
+/// (the x1 gradient is zero by symmetry), along positive curvature.
+fn saddle_in_x1() -> Dense {
+    Dense {
+        n: 2,
+        m: 0,
+        x_l: vec![f64::NEG_INFINITY, 0.0],
+        x_u: vec![f64::INFINITY, 1.0],
+        g_l: vec![],
+        g_u: vec![],
+        x0: vec![0.0, 0.5],
+        f: Box::new(|x| Ok((x[0] - 1.0).powi(2) - 10.0 * (x[1] - 0.5).powi(2))),
+        grad: Box::new(|x, g| {
+            g[0] = 2.0 * (x[0] - 1.0);
+            g[1] = -20.0 * (x[1] - 0.5);
+            Ok(())
+        }),
+        g: Box::new(|_, _| Ok(())),
+        jac: Box::new(|_, _| Ok(())),
+        hess: Box::new(|_, s, _, h| {
+            h[0] = 2.0 * s;
+            h[1] = 0.0;
+            h[2] = -20.0 * s;
+            Ok(())
+        }),
+        mults: None,
+    }
+}
+
+#[test]
+fn curvature_test_keeps_a_wrong_inertia_factorization_whose_step_has_positive_curvature() {
+    let first_iteration = |tol: f64| {
+        let mut s = quiet();
+        s.max_iter = 1;
+        s.neg_curv_test_tol = tol;
+        let mut solver = Solver::new(saddle_in_x1(), s).unwrap();
+        solver.solve()
+    };
+    let ipopt = first_iteration(0.0);
+    let tested = first_iteration(1e-11);
+    // Algorithm IC: δw = 0, 1e-4, 1e-2, 1, 100 (the first with the right inertia)
+    assert!(
+        ipopt.stats.n_factorizations >= 4,
+        "without the test: {} factorizations",
+        ipopt.stats.n_factorizations
+    );
+    assert_eq!(
+        tested.stats.n_factorizations, 1,
+        "the δw = 0 factorization is kept"
+    );
+    // the unperturbed step is the Newton step in x0 (δw = 100 shrinks it ~50×)
+    assert!(
+        (tested.x[0] - 1.0).abs() < 0.5 * (ipopt.x[0] - 1.0).abs(),
+        "x0 after one iteration: {} with the test, {} without",
+        tested.x[0],
+        ipopt.x[0]
+    );
+    assert_eq!(tested.x[1], 0.5);
+}

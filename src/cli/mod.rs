@@ -162,6 +162,12 @@ struct PlanArgs {
     /// margin, 1-voxel inflation) or reduced (0.05 m, no inflation).
     #[arg(long, value_enum, default_value_t = AutoTransMarginsArg::Published)]
     autotrans_margins: AutoTransMarginsArg,
+    /// Set an option of the polyfly solver over the planner's defaults, with the
+    /// names of `polyfly-nlp` (Ipopt's where the meaning is the same), e.g.
+    /// `--solver-option neg_curv_test_tol=1e-11`. Repeatable; an unknown name or a
+    /// bad value is an error (exit 4).
+    #[arg(long = "solver-option", value_name = "NAME=VALUE")]
+    solver_option: Vec<String>,
     #[command(flatten)]
     guess: GuessArgs,
 }

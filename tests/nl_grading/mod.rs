@@ -19,10 +19,19 @@ pub fn reference(dir: &Path) -> serde_json::Map<String, Value> {
 /// Solves a file with default settings; returns the result, the model objective
 /// and the largest bound violation of rows and columns at the returned point.
 pub fn solve(path: &Path) -> Result<(SolveResult, f64, f64), String> {
+    solve_with(path, |_| {})
+}
+
+/// As [`solve`], with the default settings changed by `adjust` first.
+pub fn solve_with(
+    path: &Path,
+    adjust: impl FnOnce(&mut Settings),
+) -> Result<(SolveResult, f64, f64), String> {
     let model = read_nl_file(path).map_err(|e| e.to_string())?;
     let problem = AmplProblem::new(&model).map_err(|e| e.to_string())?;
     let mut settings = Settings::default();
     settings.print_level = 0;
+    adjust(&mut settings);
     let mut solver = Solver::new(problem, settings).map_err(|e| e.to_string())?;
     solver.set_output(OutputSink::None);
     let r = solver.solve();

@@ -222,6 +222,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                     (mu_aff / avg).powi(3)
                 }
             }
+            MuOracle::QualityFunction => self.quality_function_sigma(avg).unwrap_or(1.0),
             MuOracle::Loqo => {
                 let mut min_c = f64::INFINITY;
                 for (k, &i) in st.lower.iter().enumerate() {

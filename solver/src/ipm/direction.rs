@@ -3,6 +3,7 @@
 //! for `(dw, dy)`; `dz` follows from the primal step.
 
 use super::iterate::{bound_multiplier_step, compute_sigma};
+use super::kkt::{CurvatureTest, Kkt};
 use super::Solver;
 use crate::problem::NlpProblem;
 use crate::status::SolveStatus;
@@ -25,6 +26,30 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             return Err(SolveStatus::EvaluationError);
         }
         compute_sigma(&self.st, &self.cur.iterate, &mut self.kkt.sigma);
+        // The inertia-free curvature test needs the direction of each trial, so the
+        // right-hand side comes first (it does not depend on the factorization; the
+        // oracle's μ does, so the test is off while the oracle chooses μ).
+        let tol = self.settings.neg_curv_test_tol;
+        let test_curvature = tol > 0.0 && !self.oracle_pending();
+        if test_curvature {
+            self.assemble_rhs(self.barrier.mu);
+        }
+        let with_delta_w = self.settings.neg_curv_test_reg;
+        let (st, hess, rhs_w, rhs_y) =
+            (&self.st, &self.cur.hess, &self.work.rhs_w, &self.work.rhs_y);
+        let (dir_w, dir_y) = (&mut self.dir.dw, &mut self.dir.dy);
+        let mut positive_curvature = |kkt: &mut Kkt| {
+            if kkt.solve(st, rhs_w, rhs_y, dir_w, dir_y).is_err() {
+                return false;
+            }
+            let (quad, norm2) = kkt.curvature(st, hess, dir_w, with_delta_w);
+            quad >= tol * norm2
+        };
+        let test: Option<CurvatureTest<'_>> = if test_curvature {
+            Some(&mut positive_curvature)
+        } else {
+            None
+        };
         if self
             .kkt
             .factor_with_inertia_correction(
@@ -33,6 +58,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 &self.cur.jac,
                 self.barrier.mu,
                 &self.settings,
+                test,
             )
             .is_err()
         {
@@ -41,21 +67,27 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if self.oracle_pending() {
             self.choose_mu_by_oracle();
         }
-        self.assemble_rhs(self.barrier.mu);
+        if !test_curvature {
+            self.assemble_rhs(self.barrier.mu);
+        }
+        // the curvature test already solved with the accepted factorization
+        let mut solved = self.kkt.curvature_accepted;
         loop {
-            if self
-                .kkt
-                .solve(
-                    &self.st,
-                    &self.work.rhs_w,
-                    &self.work.rhs_y,
-                    &mut self.dir.dw,
-                    &mut self.dir.dy,
-                )
-                .is_err()
+            if !solved
+                && self
+                    .kkt
+                    .solve(
+                        &self.st,
+                        &self.work.rhs_w,
+                        &self.work.rhs_y,
+                        &mut self.dir.dw,
+                        &mut self.dir.dy,
+                    )
+                    .is_err()
             {
                 return Ok(false);
             }
+            solved = false;
             // a refined residual this large: the matrix is numerically singular
             let ratio = self.kkt.residual_ratio;
             if ratio.is_nan() || ratio <= self.settings.residual_ratio_singular {

@@ -117,7 +117,18 @@ pub(crate) struct Kkt {
     pub factored: bool,
     /// Residual ratio of the last solve after iterative refinement.
     pub residual_ratio: f64,
+    /// Whether the last factorization had the wrong inertia and was accepted by the
+    /// curvature test (`neg_curv_test_tol`); its direction is then already solved.
+    pub curvature_accepted: bool,
+    /// Factorizations with the wrong inertia accepted by the curvature test.
+    pub n_curvature_accepts: usize,
+    /// Curvature tests that failed (δw grew after them).
+    pub n_curvature_rejects: usize,
 }
+
+/// The curvature test of a factorization with the wrong inertia: solves for the
+/// search direction and says whether it may be used (see `neg_curv_test_tol`).
+pub(crate) type CurvatureTest<'t> = &'t mut dyn FnMut(&mut Kkt) -> bool;
 
 impl Kkt {
     /// The KKT system of `st`, with `solver` as the backend; if `analyzed` was
@@ -206,6 +217,9 @@ impl Kkt {
             n_refinement_steps: 0,
             factored: false,
             residual_ratio: 0.0,
+            curvature_accepted: false,
+            n_curvature_accepts: 0,
+            n_curvature_rejects: 0,
         })
     }
 
@@ -337,6 +351,11 @@ impl Kkt {
     /// `settings.perturbed_iters_skip_unperturbed` iterations that all needed δw > 0,
     /// the δw = 0 trial is skipped on two of every three iterations of the streak: the
     /// loop starts at `κw⁻ · δw_last`, the value the unskipped loop would try next.
+    ///
+    /// With `curvature_test`, a factorization with the wrong inertia but no zero
+    /// pivot is kept if the test accepts its direction (Chiang & Zavala's
+    /// inertia-free test; [`Kkt::curvature_accepted`] then says the direction is
+    /// already solved).
     pub(crate) fn factor_with_inertia_correction(
         &mut self,
         st: &Structure,
@@ -344,8 +363,10 @@ impl Kkt {
         jac: &[f64],
         mu: f64,
         settings: &Settings,
+        mut curvature_test: Option<CurvatureTest<'_>>,
     ) -> Result<(), StepFailure> {
         self.factored = false;
+        self.curvature_accepted = false;
         self.delta_w = 0.0;
         self.delta_c = factorization_delta_c(mu, settings, self.delta_c_raised);
         self.delta_c_target = 0.0;
@@ -371,6 +392,19 @@ impl Kkt {
             if self.is_correct(&inertia) {
                 self.accept_inertia(settings);
                 return Ok(());
+            }
+            if inertia.zero == 0 {
+                if let Some(test) = curvature_test.as_mut() {
+                    self.factored = true;
+                    if test(self) {
+                        self.curvature_accepted = true;
+                        self.n_curvature_accepts += 1;
+                        self.accept_inertia(settings);
+                        return Ok(());
+                    }
+                    self.factored = false;
+                    self.n_curvature_rejects += 1;
+                }
             }
             if raise_trial {
                 // the raise did not fix it: the wrong inertia is the Hessian's
@@ -519,6 +553,34 @@ impl Kkt {
             return Err(StepFailure::PerturbationTooLarge);
         }
         Ok(())
+    }
+
+    /// The curvature of the last solved direction `dw = (dx, ds)` (length n + ns):
+    /// `(dᵀ(W + Σ + δw I)d, dᵀd)`, with `δw` left out unless `with_delta_w`; fixed
+    /// variables do not count. `hess` is the lower triangle in the structure's pattern.
+    pub(crate) fn curvature(
+        &self,
+        st: &Structure,
+        hess: &[f64],
+        dw: &[f64],
+        with_delta_w: bool,
+    ) -> (f64, f64) {
+        let mut quad = 0.0;
+        for (k, (&h, &mask)) in hess.iter().zip(&self.hess_mask).enumerate() {
+            let (r, c) = (st.hess_rows[k], st.hess_cols[k]);
+            let v = h * mask * dw[r] * dw[c];
+            quad += if r == c { v } else { 2.0 * v };
+        }
+        let dw_term = if with_delta_w { self.delta_w } else { 0.0 };
+        let mut norm2 = 0.0;
+        for (i, &d) in dw.iter().enumerate() {
+            if i < st.n && st.fixed[i] {
+                continue;
+            }
+            quad += (self.sigma[i] + dw_term) * d * d;
+            norm2 += d * d;
+        }
+        (quad, norm2)
     }
 
     /// Whether the inertia is `(n, m, 0)`.

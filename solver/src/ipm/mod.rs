@@ -19,6 +19,7 @@ mod kkt;
 mod linesearch;
 mod presolve;
 pub mod probe;
+mod quality;
 mod residuals;
 mod restoration;
 mod scaling;
@@ -121,6 +122,8 @@ pub struct Solver<'a, P: NlpProblem> {
     dir: Direction,
     /// Right-hand sides and scratch.
     work: WorkVectors,
+    /// The steps of the quality-function μ oracle.
+    quality: quality::QualityScratch,
     /// μ and τ.
     barrier: BarrierState,
     /// Filter, watchdog and the other line-search heuristics.
@@ -191,6 +194,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             trial: Point::values_only(m),
             dir: Direction::new(nw, m),
             work: WorkVectors::new(nw, m),
+            quality: quality::QualityScratch::default(),
             barrier: BarrierState::default(),
             ls: LineSearchState {
                 theta_max: f64::INFINITY,

@@ -439,6 +439,7 @@ impl<P: NlpProblem> KktProbe<P> {
                 &s.cur.jac,
                 s.barrier.mu,
                 &s.settings,
+                None,
             )
             .map_err(step_failure)?;
         Ok(InertiaCorrection {
