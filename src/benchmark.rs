@@ -122,6 +122,9 @@ pub struct BenchRequest {
     pub simulate: bool,
     /// `--solver`: the back end of PolyFly's runs (checked against `--planner`).
     pub backend: SolverBackend,
+    /// `--solver-option NAME=VALUE` (repeatable): set over the planner's solver
+    /// settings in every PolyFly run.
+    pub solver_options: Vec<(String, String)>,
 }
 
 impl BenchRequest {
@@ -144,6 +147,7 @@ impl BenchRequest {
             autotrans_margins: Vec::new(),
             simulate: false,
             backend: SolverBackend::Polyfly,
+            solver_options: Vec::new(),
         }
     }
 
@@ -317,6 +321,7 @@ impl BenchRequest {
                 velocity_init: self.velocity_init,
                 cold_duals: self.cold_duals,
                 safety: self.safety,
+                solver_options: self.solver_options.clone(),
                 ..PlanOptions::default()
             },
             baselines,

@@ -505,3 +505,50 @@ fn velocity_init_flags_change_the_start_point_only() {
         "conflicting flags are a usage error"
     );
 }
+
+/// `--solver-option NAME=VALUE` reaches the solver of `plan` and of every `bench`
+/// run (here `max_iter` over `--max-iter`); an unknown name, a bad value or a word
+/// without `=` exits 4 naming it.
+#[test]
+fn solver_options_reach_the_solver_and_bad_ones_exit_4() {
+    let scene = tiny_scene("solver-option");
+    let out = polyfly(&[
+        "plan".into(),
+        s(&scene),
+        "--json".into(),
+        "--solver-option".into(),
+        "max_iter=3".into(),
+    ]);
+    let summary: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["iterations"], 3, "{summary}");
+    assert_eq!(summary["status"], "max_iterations", "{summary}");
+    assert_eq!(out.status.code(), Some(3));
+    let out = polyfly(&[
+        "bench".into(),
+        s(&scene),
+        "--json".into(),
+        "--solver-option".into(),
+        "max_iter=2".into(),
+    ]);
+    let line: Value = serde_json::from_slice(
+        out.stdout
+            .split(|b| *b == b'\n')
+            .find(|l| !l.is_empty())
+            .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(line["iterations"], 2, "{line}");
+    for (word, needle) in [
+        ("bogus_option=1", "bogus_option"),
+        ("tol=-1", "tol"),
+        ("mu_oracle=sometimes", "mu_oracle"),
+        ("tol", "NAME=VALUE"),
+    ] {
+        for command in ["plan", "bench"] {
+            let out = polyfly(&[command.into(), s(&scene), "--solver-option".into(), word.into()]);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(4), "{command} {word}: {err}");
+            assert!(err.contains(needle), "{command} {word}: {err}");
+        }
+    }
+}

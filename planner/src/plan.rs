@@ -49,6 +49,11 @@ pub struct PlanOptions {
     pub bound_last_knot: bool,
     /// Settings handed to the solver instead of [`PlanOptions::default_solver_settings`].
     pub solver_settings: Option<Settings>,
+    /// Solver options `(name, value)` set in order over the settings of the solve
+    /// (`solver_settings` or the defaults), with the names of
+    /// [`Settings::set_option`] (`--solver-option NAME=VALUE`); an unknown name or a
+    /// bad value is [`PlanError::InvalidOption`].
+    pub solver_options: Vec<(String, String)>,
     /// Overrides `planner.safety` (`--safety`): collision rows at the knots only,
     /// or the margin certified over the whole motion.
     pub safety: Option<Safety>,
@@ -77,6 +82,7 @@ impl Default for PlanOptions {
             clearance_samples: 24,
             bound_last_knot: true,
             solver_settings: None,
+            solver_options: Vec::new(),
             safety: None,
             guess_corridor: 0,
             guess_initial_dt: None,
@@ -85,6 +91,24 @@ impl Default for PlanOptions {
 }
 
 impl PlanOptions {
+    /// The settings of the solve: `solver_settings` (or the defaults) with
+    /// `solver_options` set over them.
+    pub fn solver_settings(&self) -> Result<Settings, PlanError> {
+        let mut settings = self
+            .solver_settings
+            .clone()
+            .unwrap_or_else(|| self.default_solver_settings());
+        for (name, value) in &self.solver_options {
+            settings
+                .set_option(name, value)
+                .map_err(|e| PlanError::InvalidOption {
+                    option: "solver_options",
+                    reason: e.to_string(),
+                })?;
+        }
+        Ok(settings)
+    }
+
     /// The solver settings `plan()` uses: Ipopt's defaults with `max_iter`, the
     /// optimality tolerance `tol` = 1e-6 (Ipopt's 1e-8 is below the round-off floor
     /// of this NLP's dual infeasibility: the iterates stall at ~7e-7 on maze_1),
@@ -111,12 +135,20 @@ impl PlanOptions {
         // 5.42 s). The cold start keeps Ipopt's (and the authors') 0.1.
         s.mu_init = if self.cold_duals { 0.1 } else { WARM_MU_INIT };
         // Ipopt's trial sequence of the inertia correction, not the solver's
-        // default memory of failed decreases: with the memory (hold 8, probe gap
-        // 32) maze_5 from the guess of seed 2 ends `infeasible` (466 iterations,
-        // in both safety modes), with Ipopt's sequence it solves (454 iterations,
-        // T 4.066 s); measured on 615c471.
+        // default memory of failed decreases: with the memory (hold 8) maze_5 ends at
+        // max_iter unperturbed (measured at d100fdc; `infeasible` from seed 2 at
+        // 615c471). The δw = 0 probes of a perturbed streak back off up to 32
+        // iterations, and the Newton step is refined only when its residual asks for
+        // it (`min_refinement_steps` 0): measured at d100fdc on the 12 scenes × 3
+        // guesses (unperturbed, seeds 1, 2), against probes every third iteration
+        // and one forced refinement step: knots — iterations 0.959× (geometric
+        // mean), factorizations 16604 → 13965 (−16 %), T more than 0.1 % lower on
+        // 12 solves and higher on 4 (worst +3.5 %); continuous — iterations 0.955×,
+        // factorizations 31154 → 26460 (−15 %), T lower on 8 and higher on 9 (worst
+        // +0.7 %); every solve solved.
         s.perturbation_hold_max = 0;
-        s.unperturbed_probe_gap_max = 2;
+        s.unperturbed_probe_gap_max = 32;
+        s.min_refinement_steps = 0;
         s
     }
 }
@@ -581,7 +613,10 @@ pub fn solve_prepared_with<E>(
     opts: &PlanOptions,
     t0: Instant,
     mut solve: impl FnMut(PlanningNlp, Settings) -> Result<polyfly_solver::SolveResult, E>,
-) -> Result<Plan, E> {
+) -> Result<Plan, E>
+where
+    E: From<PlanError>,
+{
     let PreparedNlp {
         scene,
         guess,
@@ -596,10 +631,7 @@ pub fn solve_prepared_with<E>(
     let data = nlp.data().clone();
     let mut layout = nlp.layout().clone();
     let mut dims = polyfly_solver::NlpProblem::dims(&nlp);
-    let settings = opts
-        .solver_settings
-        .clone()
-        .unwrap_or_else(|| opts.default_solver_settings());
+    let settings = opts.solver_settings()?;
     let continuous = scene.planner.safety == Safety::Continuous;
     let mut first_settings = settings.clone();
     if let Some(warm) = &resume {

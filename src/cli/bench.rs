@@ -38,6 +38,17 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
         eprintln!("error: {}", super::IPOPT_UNAVAILABLE);
         return EXIT_USAGE;
     }
+    let solver_options = match super::with_solver_options(
+        polyfly_planner::plan::PlanOptions::default(),
+        &args.solver_option,
+        backend,
+    ) {
+        Ok(o) => o.solver_options,
+        Err((message, code)) => {
+            eprintln!("error: {message}");
+            return code;
+        }
+    };
     let request = BenchRequest {
         scenes: args
             .scenes
@@ -72,6 +83,7 @@ pub(super) fn run(args: &BenchArgs) -> i32 {
         autotrans_margins: args.autotrans_margins.iter().map(|m| m.margins()).collect(),
         simulate: args.simulate,
         backend,
+        solver_options,
     };
     let config = match request.config() {
         Ok(c) => c,

@@ -211,6 +211,40 @@ impl AutoTransMarginsArg {
     }
 }
 
+/// `opts` with the `--solver-option NAME=VALUE` words as its `solver_options`, checked
+/// against the solver's option table (an error message and exit code for a bad one,
+/// or for any with `--solver ipopt`).
+fn with_solver_options(
+    mut opts: polyfly_planner::plan::PlanOptions,
+    words: &[String],
+    backend: polyfly::backend::SolverBackend,
+) -> Result<polyfly_planner::plan::PlanOptions, (String, i32)> {
+    if words.is_empty() {
+        return Ok(opts);
+    }
+    if backend != polyfly::backend::SolverBackend::Polyfly {
+        return Err((
+            "--solver-option sets options of the polyfly solver; it cannot be used with --solver ipopt"
+                .into(),
+            EXIT_USAGE,
+        ));
+    }
+    for word in words {
+        let Some((name, value)) = word.split_once('=') else {
+            return Err((
+                format!("--solver-option {word:?}: expected NAME=VALUE"),
+                EXIT_INVALID,
+            ));
+        };
+        opts.solver_options
+            .push((name.trim().to_string(), value.trim().to_string()));
+        if let Err(e) = opts.solver_settings() {
+            return Err((format!("--solver-option {word:?}: {e}"), EXIT_INVALID));
+        }
+    }
+    Ok(opts)
+}
+
 /// The initial-guess and warm-start flags that `plan` and `bench` share (the ablations
 /// of the paper's Tables II and III, and ours of the dual warm start); `bench` applies
 /// them to every run.
@@ -301,6 +335,10 @@ struct BenchArgs {
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=3),
           conflicts_with = "ablation")]
     table: Option<u8>,
+    /// Set an option of the polyfly solver over the planner's defaults in every run
+    /// (as `plan --solver-option`). Repeatable.
+    #[arg(long = "solver-option", value_name = "NAME=VALUE")]
+    solver_option: Vec<String>,
     /// Print the table as Markdown, with the summary and the failed runs.
     #[arg(long, conflicts_with = "json")]
     markdown: bool,

@@ -13,38 +13,6 @@ use super::{PlanArgs, EXIT_INVALID, EXIT_NOT_SOLVED, EXIT_OK, EXIT_OTHER, EXIT_U
 /// Ipopt's `print_level` that shows the iteration table.
 const VERBOSE_PRINT_LEVEL: u8 = 5;
 
-/// `opts` with the `--solver-option NAME=VALUE` settings applied over the planner's
-/// defaults (an error message and exit code for a bad one, or with `--solver ipopt`).
-fn with_solver_options(
-    mut opts: PlanOptions,
-    options: &[String],
-    backend: SolverBackend,
-) -> Result<PlanOptions, (String, i32)> {
-    if options.is_empty() {
-        return Ok(opts);
-    }
-    if backend != SolverBackend::Polyfly {
-        return Err((
-            "--solver-option sets options of the polyfly solver; it cannot be used with --solver ipopt".into(),
-            EXIT_USAGE,
-        ));
-    }
-    let mut settings = opts.default_solver_settings();
-    for option in options {
-        let Some((name, value)) = option.split_once('=') else {
-            return Err((
-                format!("--solver-option {option:?}: expected NAME=VALUE"),
-                EXIT_INVALID,
-            ));
-        };
-        if let Err(e) = settings.set_option(name.trim(), value.trim()) {
-            return Err((format!("--solver-option {option:?}: {e}"), EXIT_INVALID));
-        }
-    }
-    opts.solver_settings = Some(settings);
-    Ok(opts)
-}
-
 pub(super) fn run(args: &PlanArgs) -> i32 {
     let backend = super::backend_of(args.solver);
     if backend == SolverBackend::Ipopt && !SolverBackend::IPOPT_AVAILABLE {
@@ -89,7 +57,7 @@ pub(super) fn run(args: &PlanArgs) -> i32 {
         },
         ..PlanOptions::default()
     };
-    let opts = match with_solver_options(opts, &args.solver_option, backend) {
+    let opts = match super::with_solver_options(opts, &args.solver_option, backend) {
         Ok(o) => o,
         Err((message, code)) => {
             eprintln!("error: {message}");

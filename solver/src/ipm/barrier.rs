@@ -30,6 +30,11 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// the barrier problem's convergence test and the μ update.
     pub(crate) fn update_barrier_parameter(&mut self) {
         if self.settings.mu_strategy == MuStrategy::Adaptive {
+            if !self.barrier.adaptive.started && self.settings.adaptive_mu_start_fixed {
+                // fixed mode at μ_init until its barrier problem is solved (below)
+                self.barrier.adaptive.started = true;
+                self.barrier.adaptive.free_mode = false;
+            }
             if !self.barrier.adaptive.started {
                 self.barrier.adaptive.started = true;
                 self.barrier.adaptive.free_mode = true;

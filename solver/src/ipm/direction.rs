@@ -70,8 +70,9 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         if !test_curvature {
             self.assemble_rhs(self.barrier.mu);
         }
-        // the curvature test already solved with the accepted factorization
-        let mut solved = self.kkt.curvature_accepted;
+        // the curvature test or the quality-function oracle already solved with the
+        // accepted factorization
+        let mut solved = self.kkt.curvature_accepted || self.take_oracle_direction();
         loop {
             if !solved
                 && self

@@ -35,7 +35,12 @@ pub(crate) struct QualityScratch {
     w: Vec<f64>,
     zl: Vec<f64>,
     zu: Vec<f64>,
-    dy: Vec<f64>,
+    aff_y: Vec<f64>,
+    cen_y: Vec<f64>,
+    /// Average complementarity of the last oracle call; `Some` while its two steps
+    /// belong to the current factorization and right-hand side (the search direction
+    /// of the chosen μ is then their combination, no third solve).
+    avg: Option<f64>,
 }
 
 impl QualityScratch {
@@ -50,7 +55,8 @@ impl QualityScratch {
             (&mut self.aff_zu, nu),
             (&mut self.cen_zu, nu),
             (&mut self.zu, nu),
-            (&mut self.dy, m),
+            (&mut self.aff_y, m),
+            (&mut self.cen_y, m),
         ] {
             v.resize(len, 0.0);
         }
@@ -70,17 +76,18 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let (nw, m) = (self.st.nw, self.st.m);
         let (nl, nu) = (self.st.lower.len(), self.st.upper.len());
         self.quality.resize(nw, nl, nu, m);
+        self.quality.avg = None;
         for centering in [false, true] {
             let mu = if centering { avg } else { 0.0 };
             self.assemble_rhs(mu);
             let q = &mut self.quality;
-            let (dw, dzl, dzu) = if centering {
-                (&mut q.cen_w, &mut q.cen_zl, &mut q.cen_zu)
+            let (dw, dy, dzl, dzu) = if centering {
+                (&mut q.cen_w, &mut q.cen_y, &mut q.cen_zl, &mut q.cen_zu)
             } else {
-                (&mut q.aff_w, &mut q.aff_zl, &mut q.aff_zu)
+                (&mut q.aff_w, &mut q.aff_y, &mut q.aff_zl, &mut q.aff_zu)
             };
             self.kkt
-                .solve(&self.st, &self.work.rhs_w, &self.work.rhs_y, dw, &mut q.dy)
+                .solve(&self.st, &self.work.rhs_w, &self.work.rhs_y, dw, dy)
                 .ok()?;
             bound_multiplier_step(&self.st, &self.cur.iterate, dw, mu, dzl, dzu);
         }
@@ -121,13 +128,23 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 + (1.0 - alpha_p).powi(2) * infeasibility.primal
                 + compl
         };
-        Some(golden_section(
-            &mut quality,
-            sigma_lo,
-            sigma_up,
-            steps,
-            sigma_tol,
-        ))
+        let sigma = golden_section(&mut quality, sigma_lo, sigma_up, steps, sigma_tol);
+        self.quality.avg = Some(avg);
+        Some(sigma)
+    }
+
+    /// After the oracle chose μ: the search direction `(dw, dy)` of that μ as the
+    /// combination of the oracle's two steps (`false` if there are none for this
+    /// factorization: then it is solved for).
+    pub(crate) fn take_oracle_direction(&mut self) -> bool {
+        let Some(avg) = self.quality.avg.take() else {
+            return false;
+        };
+        let sigma = self.barrier.mu / avg;
+        let q = &self.quality;
+        combine(&mut self.dir.dw, &q.aff_w, &q.cen_w, sigma);
+        combine(&mut self.dir.dy, &q.aff_y, &q.cen_y, sigma);
+        true
     }
 }
 
