@@ -487,12 +487,6 @@ settings_table! {
     adaptive_mu_kkterror_red_fact: f64 = 0.9999, OptionRange::Open01, "Ipopt `adaptive_mu_kkterror_red_fact`";
     /// μ of the monotone fallback = this × average complementarity.
     adaptive_mu_monotone_init_factor: f64 = 0.8, OptionRange::Open01, "Ipopt `adaptive_mu_monotone_init_factor`";
-    /// Whether the adaptive strategy starts in fixed mode: the first barrier problem
-    /// is solved at `mu_init` (to `barrier_tol_factor · μ`) before the oracle chooses
-    /// μ. For a start whose `mu_init` was chosen on purpose (a warm start), and for
-    /// nonconvex problems where the centred first phase leads to the better local
-    /// optimum. `false`: free mode from the first iteration (Ipopt).
-    adaptive_mu_start_fixed: bool = false, OptionRange::Any, "not in Ipopt";
     /// Margin factor of the obj-constr filter.
     filter_margin_fact: f64 = 1e-5, OptionRange::NonNegative, "Ipopt `filter_margin_fact`";
     /// Maximal margin of the obj-constr filter.

@@ -30,11 +30,6 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
     /// the barrier problem's convergence test and the μ update.
     pub(crate) fn update_barrier_parameter(&mut self) {
         if self.settings.mu_strategy == MuStrategy::Adaptive {
-            if !self.barrier.adaptive.started && self.settings.adaptive_mu_start_fixed {
-                // fixed mode at μ_init until its barrier problem is solved (below)
-                self.barrier.adaptive.started = true;
-                self.barrier.adaptive.free_mode = false;
-            }
             if !self.barrier.adaptive.started {
                 self.barrier.adaptive.started = true;
                 self.barrier.adaptive.free_mode = true;
@@ -49,15 +44,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             }
             if self.barrier.adaptive.free_mode {
                 if !self.adaptive_progress_ok() {
-                    // fall back to monotone mode
-                    self.barrier.adaptive.free_mode = false;
-                    let avg = average_complementarity(&self.st, &self.cur.iterate);
-                    let mu = (self.settings.adaptive_mu_monotone_init_factor * avg).clamp(
-                        self.settings.mu_min,
-                        self.barrier.adaptive.mu_max.max(self.settings.mu_min),
-                    );
-                    self.set_mu(mu);
-                    self.compute_residuals();
+                    self.leave_free_mode();
                 } else {
                     return; // μ is chosen by the oracle after the factorization
                 }
@@ -106,6 +93,19 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 break;
             }
         }
+    }
+
+    /// The adaptive strategy falls back to fixed (monotone) mode at μ =
+    /// `adaptive_mu_monotone_init_factor` × the average complementarity.
+    pub(crate) fn leave_free_mode(&mut self) {
+        self.barrier.adaptive.free_mode = false;
+        let avg = average_complementarity(&self.st, &self.cur.iterate);
+        let mu = (self.settings.adaptive_mu_monotone_init_factor * avg).clamp(
+            self.settings.mu_min,
+            self.barrier.adaptive.mu_max.max(self.settings.mu_min),
+        );
+        self.set_mu(mu);
+        self.compute_residuals();
     }
 
     /// Sets μ, τ and resets the line-search filter.
