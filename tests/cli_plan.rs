@@ -545,7 +545,12 @@ fn solver_options_reach_the_solver_and_bad_ones_exit_4() {
         ("tol", "NAME=VALUE"),
     ] {
         for command in ["plan", "bench"] {
-            let out = polyfly(&[command.into(), s(&scene), "--solver-option".into(), word.into()]);
+            let out = polyfly(&[
+                command.into(),
+                s(&scene),
+                "--solver-option".into(),
+                word.into(),
+            ]);
             let err = String::from_utf8_lossy(&out.stderr);
             assert_eq!(out.status.code(), Some(4), "{command} {word}: {err}");
             assert!(err.contains(needle), "{command} {word}: {err}");

@@ -180,3 +180,60 @@ fn quality_function_oracle_solves_every_visible_problem_in_fewer_iterations_than
         "QBORE3D: {oracle} iterations with the oracle, {monotone} monotone"
     );
 }
+
+/// Geometric mean over the visible set of the iteration ratio to Ipopt 3.14's, with the
+/// settings changed by `adjust`, and the problems not solved to the reference.
+fn visible_set_iterations(adjust: impl Fn(&mut polyfly::solver::Settings)) -> (f64, Vec<String>) {
+    let dir = data_dir();
+    let refs = reference(&dir);
+    let mut failures = Vec::new();
+    let (mut log_ratio, mut compared) = (0.0, 0usize);
+    for (name, entry) in &refs {
+        match solve_with(&dir.join(format!("{name}.nl")), &adjust) {
+            Ok((r, obj, viol)) => {
+                if let Some(ipopt) = entry["ipopt_iterations"].as_u64() {
+                    log_ratio += (r.iterations.max(1) as f64 / ipopt.max(1) as f64).ln();
+                    compared += 1;
+                }
+                if let Err(e) = grade(name, &r, obj, viol, entry) {
+                    failures.push(e);
+                }
+            }
+            Err(e) => failures.push(format!("{name}: {e}")),
+        }
+    }
+    ((log_ratio / compared.max(1) as f64).exp(), failures)
+}
+
+/// Gondzio's centrality correctors (three per iteration at most): every visible problem
+/// still solved to the reference, fewer iterations than without them (geometric
+/// mean; measured 0.9985× Ipopt's against 1.038×), and on QSCORPIO, whose monotone
+/// path is cut short by the fraction-to-boundary rule, clearly fewer (31 vs 43).
+#[test]
+fn centrality_correctors_shorten_the_path_and_keep_every_visible_problem_solved() {
+    let (without, failures) = visible_set_iterations(|s| s.max_centrality_correctors = 0);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    let (with, failures) = visible_set_iterations(|s| s.max_centrality_correctors = 3);
+    println!("iterations against Ipopt's: {without:.4} without, {with:.4} with correctors");
+    assert!(
+        failures.is_empty(),
+        "with correctors:\n{}",
+        failures.join("\n")
+    );
+    assert!(
+        with < without,
+        "{with:.4} with correctors, {without:.4} without"
+    );
+    let qscorpio = data_dir().join("mm_qscorpio.nl");
+    let iterations = |k: usize| {
+        solve_with(&qscorpio, |s| s.max_centrality_correctors = k)
+            .unwrap()
+            .0
+            .iterations
+    };
+    let (plain, corrected) = (iterations(0), iterations(3));
+    assert!(
+        4 * corrected <= 3 * plain,
+        "QSCORPIO: {corrected} iterations with correctors, {plain} without"
+    );
+}

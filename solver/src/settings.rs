@@ -495,6 +495,13 @@ settings_table! {
     sigma_max: f64 = 100.0, OptionRange::Positive, "Ipopt `sigma_max`";
     /// Smallest σ of the oracles.
     sigma_min: f64 = 1e-6, OptionRange::Positive, "Ipopt `sigma_min`";
+    /// Gondzio's centrality correctors per iteration (see `ipm::corrector`): each
+    /// costs one solve with the iteration's factorization and is kept only if it
+    /// lengthens the fraction-to-boundary steps. 0 disables.
+    max_centrality_correctors: usize = 0, OptionRange::Any, "Gondzio 1996 (K), not in Ipopt";
+    /// A corrector is kept when `α_p + α_d` grows by at least this factor minus one
+    /// (and neither shrinks).
+    centrality_corrector_gain: f64 = 0.1, OptionRange::Positive, "Gondzio 1996 (γ)";
     /// Golden-section steps of the quality-function oracle.
     quality_function_max_section_steps: usize = 8, OptionRange::Any, "Ipopt `quality_function_max_section_steps`";
     /// The quality-function oracle's search stops when its σ interval is narrower

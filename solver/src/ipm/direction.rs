@@ -116,6 +116,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             &mut self.dir.dzl,
             &mut self.dir.dzu,
         );
+        self.apply_centrality_correctors();
         Ok(true)
     }
 

@@ -624,6 +624,32 @@ impl Kkt {
         dw: &mut [f64],
         dy: &mut [f64],
     ) -> Result<(), LinSolveError> {
+        self.solve_with(st, r_w, r_y, dw, dy, true)
+    }
+
+    /// As [`Kkt::solve`] with one back-substitution and no refinement (for steps
+    /// that need not be exact: the centrality correctors); `residual_ratio` is left
+    /// as the last refined solve set it.
+    pub(crate) fn solve_unrefined(
+        &mut self,
+        st: &Structure,
+        r_w: &[f64],
+        r_y: &[f64],
+        dw: &mut [f64],
+        dy: &mut [f64],
+    ) -> Result<(), LinSolveError> {
+        self.solve_with(st, r_w, r_y, dw, dy, false)
+    }
+
+    fn solve_with(
+        &mut self,
+        st: &Structure,
+        r_w: &[f64],
+        r_y: &[f64],
+        dw: &mut [f64],
+        dy: &mut [f64],
+        refine: bool,
+    ) -> Result<(), LinSolveError> {
         let n = st.n;
         for i in 0..n {
             self.b[i] = if st.fixed[i] { 0.0 } else { r_w[i] };
@@ -641,6 +667,11 @@ impl Kkt {
         let t = Instant::now();
         self.sol.copy_from_slice(&self.b);
         let r = (|| {
+            if !refine {
+                self.solver.solve_in_place(&mut self.sol)?;
+                self.n_solves += 1;
+                return Ok(self.residual_ratio);
+            }
             let off = self.values.len() - self.m;
             let (n, values, target_diagonal) = (self.n, &self.values, &self.target_diagonal);
             let k_norm = match self.target_norm {

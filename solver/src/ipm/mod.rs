@@ -11,6 +11,7 @@
 //! * `restoration`: the ℓ1 feasibility restoration NLP, solved by this same solver.
 
 mod barrier;
+mod corrector;
 mod direction;
 mod eval;
 mod init;
@@ -124,6 +125,8 @@ pub struct Solver<'a, P: NlpProblem> {
     work: WorkVectors,
     /// The steps of the quality-function μ oracle.
     quality: quality::QualityScratch,
+    /// The centrality correctors' right-hand side and step.
+    corrector: corrector::CorrectorScratch,
     /// μ and τ.
     barrier: BarrierState,
     /// Filter, watchdog and the other line-search heuristics.
@@ -195,6 +198,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             dir: Direction::new(nw, m),
             work: WorkVectors::new(nw, m),
             quality: quality::QualityScratch::default(),
+            corrector: corrector::CorrectorScratch::default(),
             barrier: BarrierState::default(),
             ls: LineSearchState {
                 theta_max: f64::INFINITY,
