@@ -55,8 +55,10 @@ fn json_prints_one_object_per_run() {
             assert!(r.get(key).is_some(), "{key} missing: {r}");
         }
     }
-    // Trial 1 starts from a perturbed guess: another iterate than trial 0.
-    assert_ne!(runs[0]["objective"], runs[1]["objective"]);
+    // Trial 1 starts from a perturbed guess: another iterate than trial 0 (the
+    // perturbation moves positions, not the steps, so the path length tells them
+    // apart even when both return their start point).
+    assert_ne!(runs[0]["path_length_m"], runs[1]["path_length_m"]);
 }
 
 #[test]

@@ -496,9 +496,20 @@ settings_table! {
     /// Smallest σ of the oracles.
     sigma_min: f64 = 1e-6, OptionRange::Positive, "Ipopt `sigma_min`";
     /// Gondzio's centrality correctors per iteration (see `ipm::corrector`): each
-    /// costs one solve with the iteration's factorization and is kept only if it
-    /// lengthens the fraction-to-boundary steps. 0 disables.
-    max_centrality_correctors: usize = 0, OptionRange::Any, "Gondzio 1996 (K), not in Ipopt";
+    /// costs one unrefined back-substitution with the iteration's factorization and
+    /// is kept only if it lengthens the fraction-to-boundary steps. 0 disables (as
+    /// Ipopt). Measured at e721b42 against 0: the 65 visible `.nl` problems 65/65
+    /// with 1.006× (2) and 0.990× (3) instead of 1.038× Ipopt's iterations; the
+    /// larger Maros–Meszaros set 49 instead of 46 of 64 solved with 3 (none lost);
+    /// the planner (12 scenes × 3 guesses) 0.901× (2) and 0.886× (3) the iterations
+    /// at the knots, 0.912× and 0.952× under continuous safety, mean T −0.08 % /
+    /// +0.01 % (2), every solve solved. 2, not 3: with 3 the planner's own maze_2
+    /// `.nl` (generic settings) ends in a local optimum 8.7 % above Ipopt's, with 2
+    /// (and 1, and 0) within 0.4 % — the basin is a matter of the path there.
+    max_centrality_correctors: usize = 2, OptionRange::Any, "Gondzio 1996 (K), not in Ipopt";
+    /// Correctors are tried only when the smaller of the two fraction-to-boundary
+    /// step lengths is below this (the step is cut short); 1 tries them always.
+    centrality_corrector_below: f64 = 1.0, OptionRange::Positive, "not in Gondzio (who corrects every step)";
     /// A corrector is kept when `α_p + α_d` grows by at least this factor minus one
     /// (and neither shrinks).
     centrality_corrector_gain: f64 = 0.1, OptionRange::Positive, "Gondzio 1996 (γ)";

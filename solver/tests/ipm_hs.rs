@@ -1101,7 +1101,9 @@ fn paths_differ(a: &SolveResult, b: &SolveResult) -> bool {
 /// filter rejection changes the path somewhere, and every problem is still solved.
 /// As for the watchdog, the path that has filter rejections needs Ipopt's trial
 /// sequence of the inertia correction (`perturbation_hold_max` = 0); every problem
-/// must be solved with the eager reset under both sequences.
+/// must be solved with the eager reset under both sequences. The paths compared are
+/// those without centrality correctors (with them no HS path has a filter rejection
+/// that the reset would act on).
 #[test]
 fn filter_reset_heuristic_changes_the_path_and_still_solves() {
     let eager_default = solve_all(|s| {
@@ -1114,11 +1116,13 @@ fn filter_reset_heuristic_changes_the_path_and_still_solves() {
     let off = solve_all(|s| {
         s.max_filter_resets = 0;
         s.perturbation_hold_max = 0;
+        s.max_centrality_correctors = 0;
     });
     let eager = solve_all(|s| {
         s.max_filter_resets = 1000;
         s.filter_reset_trigger = 1;
         s.perturbation_hold_max = 0;
+        s.max_centrality_correctors = 0;
     });
     let mut changed = 0;
     for (((name, a), (_, b)), case) in off.iter().zip(&eager).zip(all_cases()) {
@@ -1173,14 +1177,16 @@ fn residual_ratio_singular_triggers_the_singular_treatment() {
 /// probe of a streak every third iteration, every decrease `κw⁻ · δw_last` tried
 /// again after it failed) it takes fewer factorizations per iteration over the
 /// HS set, and every problem is still solved. hs007 and hs065 keep needing a δw
-/// of about the same size for many iterations.
+/// of about the same size for many iterations (on the paths without centrality
+/// correctors, which change them).
 #[test]
 fn inertia_correction_memory_saves_factorizations() {
     let ipopt_rule = solve_all(|s| {
         s.perturbation_hold_max = 0;
         s.unperturbed_probe_gap_max = 2;
+        s.max_centrality_correctors = 0;
     });
-    let memory = solve_all(|_| {});
+    let memory = solve_all(|s| s.max_centrality_correctors = 0);
     let (mut it0, mut fa0, mut it1, mut fa1) = (0, 0, 0, 0);
     for (((name, a), (_, b)), case) in ipopt_rule.iter().zip(&memory).zip(all_cases()) {
         check(name, a, case.f_star);

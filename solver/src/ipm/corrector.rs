@@ -69,6 +69,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         c.dzu.resize(nu, 0.0);
         let (mu, tau) = (self.barrier.mu, self.barrier.tau);
         let gain = self.settings.centrality_corrector_gain;
+        let below = self.settings.centrality_corrector_below;
         let it = &self.cur.iterate;
         let step_lengths = |dw: &[f64], dzl: &[f64], dzu: &[f64]| {
             (
@@ -79,6 +80,10 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let (mut ap, mut ad) = step_lengths(&self.dir.dw, &self.dir.dzl, &self.dir.dzu);
         let mut kept = 0;
         for _ in 0..max {
+            if ap.min(ad) >= below {
+                // the step is not cut short: leave the Newton direction alone
+                break;
+            }
             if ap + ad >= 2.0 / (1.0 + gain) {
                 // even full steps would not be the required gain
                 break;
