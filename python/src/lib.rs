@@ -167,7 +167,7 @@ fn flat<const K: usize>(rows: &[[f64; K]]) -> Vec<f64> {
 #[pyfunction]
 #[pyo3(signature = (path=None, text=None, json=false, label="<string>", model="polyfly", seed=None,
     max_iter=1000, time_weight=None, knots=None, guess_weight=None, velocity_init=None,
-    cold_duals=false, safety=None, solver="polyfly"))]
+    cold_duals=false, safety=None, solver="polyfly", solver_options=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 fn plan<'py>(
     py: Python<'py>,
@@ -185,8 +185,14 @@ fn plan<'py>(
     cold_duals: bool,
     safety: Option<&str>,
     solver: &str,
+    solver_options: Vec<(String, String)>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let backend = backend_named(solver)?;
+    if !solver_options.is_empty() && backend != SolverBackend::Polyfly {
+        return Err(OptionError::new_err(
+            "solver_options sets options of the polyfly solver; it cannot be used with solver=\"ipopt\"",
+        ));
+    }
     let flags = PlanFlags {
         time_weight,
         guess_weight,
@@ -208,8 +214,12 @@ fn plan<'py>(
         velocity_init: velocity_init_named(velocity_init)?,
         cold_duals,
         safety: safety_named(safety)?,
+        solver_options,
         ..PlanOptions::default()
     };
+    if let Err(e) = opts.solver_settings() {
+        return Err(OptionError::new_err(e.to_string()));
+    }
     let (scene, file) = load_input(path, text, json, label)?;
     if let Some(message) = knots_too_large(knots, &scene) {
         return Err(OptionError::new_err(message));

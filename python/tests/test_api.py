@@ -205,3 +205,27 @@ def test_solve_nl_writes_the_sol_file_and_reports_bad_input(repo, tmp_path):
     broken.write_text("this is not an nl file\n")
     with pytest.raises(polyfly.NlError, match="broken.nl"):
         polyfly.solve_nl(broken)
+
+
+def test_solver_options_match_the_cli_and_bad_ones_raise(repo, polyfly_bin):
+    """`solver_options` is `--solver-option NAME=VALUE`: the same plan as the CLI with
+    the same options (here an iteration limit and the centrality correctors off), and an
+    unknown name or a bad value is an OptionError naming it."""
+    options = {"max_iter": 7, "max_centrality_correctors": 0, "mu_allow_fast_monotone_decrease": True}
+    done = run([
+        polyfly_bin, "plan", repo / SCENE, "--json",
+        "--solver-option", "max_iter=7",
+        "--solver-option", "max_centrality_correctors=0",
+        "--solver-option", "mu_allow_fast_monotone_decrease=yes",
+    ])
+    assert done.returncode == 3, done.stderr
+    cli = json.loads(done.stdout)
+    py = polyfly.plan(repo / SCENE, solver_options=options)
+    assert py.summary["iterations"] == cli["iterations"] == 7
+    assert without_wall_times(py.summary) == without_wall_times(cli)
+    with pytest.raises(polyfly.OptionError, match="unknown option `bogus`"):
+        polyfly.plan(repo / SCENE, solver_options={"bogus": 1})
+    with pytest.raises(polyfly.OptionError, match="tol"):
+        polyfly.plan(repo / SCENE, solver_options={"tol": -1.0})
+    with pytest.raises(polyfly.OptionError, match="mapping"):
+        polyfly.plan(repo / SCENE, solver_options=[("tol", "1e-6")])

@@ -186,6 +186,24 @@ class PlanResult:
         return self.summary.get("status") in ("solved", "acceptable")
 
 
+def _option_pairs(options: Optional[Mapping[str, object]]) -> List[Tuple[str, str]]:
+    """``(name, value)`` strings of a solver-option mapping, in its order."""
+    if options is None:
+        return []
+    if not isinstance(options, Mapping):
+        raise OptionError(f"solver_options {options!r}: must be a mapping of option names to values")
+    pairs = []
+    for name, value in options.items():
+        if not isinstance(name, str):
+            raise OptionError(f"solver_options: option name {name!r} is not a string")
+        if isinstance(value, bool):
+            text = "yes" if value else "no"
+        else:
+            text = str(value)
+        pairs.append((name, text))
+    return pairs
+
+
 def plan(
     scene: Scene,
     *,
@@ -199,6 +217,7 @@ def plan(
     cold_duals: bool = False,
     safety: Optional[str] = None,
     solver: str = "polyfly",
+    solver_options: Optional[Mapping[str, object]] = None,
 ) -> PlanResult:
     """Plans a scene, as ``polyfly plan SCENE --json`` with the same options does.
 
@@ -214,6 +233,10 @@ def plan(
     :param cold_duals: start the OBCA multipliers at 0 (``--cold-duals``).
     :param safety: ``continuous`` or ``knots`` (``--safety``).
     :param solver: ``polyfly`` (or ``ipopt`` in a build with Ipopt).
+    :param solver_options: options of the polyfly solver set over the planner's
+        (``--solver-option NAME=VALUE``), with the names of ``polyfly-nlp``, e.g.
+        ``{"mu_strategy": "adaptive", "max_centrality_correctors": 3}``; a ``bool`` is
+        ``yes``/``no``, other values their ``str``.
     :returns: the plan; a plan the solver did not finish is returned too (check
         :attr:`PlanResult.status` or :attr:`PlanResult.solved`), as the CLI still
         prints it with exit code 3.
@@ -236,6 +259,7 @@ def plan(
         cold_duals=cold_duals,
         safety=safety,
         solver=solver,
+        solver_options=_option_pairs(solver_options),
     )
     line = out["summary"]
     arrays = out["trajectory"]

@@ -39,6 +39,7 @@ def plan(
     cold_duals: bool = False,
     safety: Optional[str] = None,
     solver: str = "polyfly",
+    solver_options: List[Tuple[str, str]] = ...,
 ) -> Dict[str, Any]:
     """Plans a scene; ``{"summary": plan --json line, "trajectory": {name: flat list},
     "scene_file": str | None}``. Releases the GIL while planning."""
