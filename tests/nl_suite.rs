@@ -142,42 +142,14 @@ fn quality_function_oracle_solves_every_visible_problem_in_fewer_iterations_than
         s.mu_oracle = MuOracle::QualityFunction;
         s.max_centrality_correctors = 0;
     };
-    let dir = data_dir();
-    let refs = reference(&dir);
-    let mut failures = Vec::new();
-    let (mut log_ratio, mut compared) = (0.0, 0usize);
-    for (name, entry) in &refs {
-        let path = dir.join(format!("{name}.nl"));
-        match solve_with(&path, adaptive) {
-            Ok((r, obj, viol)) => {
-                if let Some(ipopt) = entry["ipopt_iterations"].as_u64() {
-                    log_ratio += (r.iterations.max(1) as f64 / ipopt.max(1) as f64).ln();
-                    compared += 1;
-                }
-                if let Err(e) = grade(name, &r, obj, viol, entry) {
-                    failures.push(e);
-                }
-            }
-            Err(e) => failures.push(format!("{name}: {e}")),
-        }
-    }
-    assert_eq!(
-        compared,
-        refs.len(),
-        "every problem has Ipopt's iteration count"
-    );
-    let ratio = (log_ratio / compared as f64).exp();
-    println!(
-        "quality function: {} of {} solved, iterations {ratio:.3}× Ipopt's",
-        refs.len() - failures.len(),
-        refs.len()
-    );
+    let (ratio, failures) = visible_set_iterations(adaptive);
+    println!("quality function: iterations {ratio:.3}× Ipopt's");
     assert!(failures.is_empty(), "not solved:\n{}", failures.join("\n"));
     assert!(
         ratio <= 1.0,
         "geometric-mean iterations {ratio:.3}× Ipopt's"
     );
-    let qbore3d = dir.join("mm_qbore3d.nl");
+    let qbore3d = data_dir().join("mm_qbore3d.nl");
     let monotone = solve_with(&qbore3d, |s| s.max_centrality_correctors = 0)
         .unwrap()
         .0
@@ -210,7 +182,12 @@ fn visible_set_iterations(adjust: impl Fn(&mut polyfly::solver::Settings)) -> (f
             Err(e) => failures.push(format!("{name}: {e}")),
         }
     }
-    ((log_ratio / compared.max(1) as f64).exp(), failures)
+    assert_eq!(
+        compared,
+        refs.len(),
+        "every problem has Ipopt's iteration count"
+    );
+    ((log_ratio / compared as f64).exp(), failures)
 }
 
 /// Gondzio's centrality correctors (three per iteration at most): every visible problem
