@@ -113,11 +113,11 @@ fn the_quick_problems_are_solved_to_the_published_optimum() {
 
 #[test]
 #[ignore = "target: at least as many as Ipopt (3.14.19 reference run: 52 of 64; Ipopt 3.11 here: \
-            48 of 64 with a 60 s limit); measured 47 of 64 (polyfly-nlp compare --time-limit 60, \
-            e721b42 with the default 2 centrality correctors; 49 with 3; misses: LISWET1/7-12, YAO, \
-            POWELL20 (the published optimum needs the rows met to ~1e-10, Ipopt misses them too), \
-            CONT-101 restoration_failed, QGFRDXPN and QPILOTNO max_iter, QSHELL, CONT-300, \
-            CVXQP1_L/3_L, BOYD2 time); minutes per problem"]
+            49 of 64 with a 60 s limit in the same run); measured 50 of 64 (polyfly-nlp compare \
+            --time-limit 60, 61aca52, quiet machine; misses: LISWET1/7-12, YAO, POWELL20 (the \
+            published optimum needs the rows met to ~1e-10, Ipopt misses them too), CONT-101 \
+            restoration_failed, QGFRDXPN and QPILOTNO max_iter, QSHELL and CONT-300 time); \
+            minutes per problem"]
 fn the_whole_set_solves_at_least_as_many_as_ipopt() {
     let refs = reference(&data_dir());
     let names: Vec<&str> = refs.keys().map(String::as_str).collect();
