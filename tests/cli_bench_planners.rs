@@ -2,52 +2,8 @@
 //! baseline in Table I) and `bench --simulate` (the tracking columns), on maze_7 (the
 //! smallest scene), and the flag combinations they reject.
 
-use std::process::Output;
-
 mod common;
-use common::{polyfly, SUMMARY_KEYS};
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// The cells of a Markdown table row `| a | b |`.
-fn cells(line: &str) -> Vec<String> {
-    line.trim()
-        .trim_start_matches('|')
-        .trim_end_matches('|')
-        .split('|')
-        .map(|c| c.trim().to_string())
-        .collect()
-}
-
-/// The Markdown table at the top of stdout: the header and the data rows.
-fn markdown_table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let lines: Vec<&str> = text.lines().take_while(|l| l.starts_with('|')).collect();
-    assert!(lines.len() >= 2, "no Markdown table in:\n{text}");
-    (
-        cells(lines[0]),
-        lines[2..].iter().map(|l| cells(l)).collect(),
-    )
-}
-
-fn column(header: &[String], name: &str) -> usize {
-    header
-        .iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column `{name}` in {header:?}"))
-}
-
-fn json_runs(out: &Output) -> Vec<serde_json::Value> {
-    stdout(out)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
-        .collect()
-}
+use common::{column, json_runs, markdown_table, polyfly, stderr, stdout, SUMMARY_KEYS};
 
 #[test]
 fn json_lines_say_which_planner_made_each_run() {

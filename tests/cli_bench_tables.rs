@@ -2,58 +2,8 @@
 //! Tables I–III with one command each. The layout tests stop the solver after a few
 //! iterations; the tests of the numbers solve maze_7 (the smallest scene) for real.
 
-use std::process::Output;
-
 mod common;
-use common::polyfly;
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// The cells of a Markdown table row `| a | b |`.
-fn cells(line: &str) -> Vec<String> {
-    line.trim()
-        .trim_start_matches('|')
-        .trim_end_matches('|')
-        .split('|')
-        .map(|c| c.trim().to_string())
-        .collect()
-}
-
-/// The Markdown table at the top of stdout: the header and the data rows.
-fn markdown_table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let lines: Vec<&str> = text.lines().take_while(|l| l.starts_with('|')).collect();
-    assert!(lines.len() >= 2, "no Markdown table in:\n{text}");
-    assert!(
-        cells(lines[1])
-            .iter()
-            .all(|c| c.len() >= 3 && c.chars().all(|ch| ch == '-' || ch == ':')),
-        "the second line is not the rule: {text}"
-    );
-    (
-        cells(lines[0]),
-        lines[2..].iter().map(|l| cells(l)).collect(),
-    )
-}
-
-fn column(header: &[String], name: &str) -> usize {
-    header
-        .iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column `{name}` in {header:?}"))
-}
-
-fn json_runs(out: &Output) -> Vec<serde_json::Value> {
-    stdout(out)
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
-        .collect()
-}
+use common::{column, json_runs, markdown_table, polyfly, stderr, stdout};
 
 #[test]
 fn table_1_has_a_row_per_scene_and_model_and_the_improvement_columns() {

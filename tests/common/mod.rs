@@ -1,4 +1,5 @@
-//! Helpers shared by the CLI integration tests.
+//! Helpers shared by the CLI integration tests (each test file uses some of them).
+#![allow(dead_code)]
 
 use std::process::{Command, Output};
 
@@ -69,3 +70,56 @@ pub const START_OUTCOME_KEYS: [&str; 11] = [
 /// `autotrans` (an object, only with `--planner autotrans`).
 #[allow(dead_code)]
 pub const PLANNER_KEYS: [&str; 2] = ["planner", "autotrans"];
+
+/// The stdout of a run, as text.
+pub fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The stderr of a run, as text.
+pub fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The cells of a Markdown table row `| a | b |`.
+pub fn cells(line: &str) -> Vec<String> {
+    line.trim()
+        .trim_start_matches('|')
+        .trim_end_matches('|')
+        .split('|')
+        .map(|c| c.trim().to_string())
+        .collect()
+}
+
+/// The Markdown table at the top of `text`: the header and the data rows (the second
+/// line must be the rule).
+pub fn markdown_table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let lines: Vec<&str> = text.lines().take_while(|l| l.starts_with('|')).collect();
+    assert!(lines.len() >= 2, "no Markdown table in:\n{text}");
+    assert!(
+        cells(lines[1])
+            .iter()
+            .all(|c| c.len() >= 3 && c.chars().all(|ch| ch == '-' || ch == ':')),
+        "the second line is not the rule: {text}"
+    );
+    (
+        cells(lines[0]),
+        lines[2..].iter().map(|l| cells(l)).collect(),
+    )
+}
+
+/// The index of the column `name` of a table header.
+pub fn column(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column `{name}` in {header:?}"))
+}
+
+/// The JSON objects of a run's stdout, one per line.
+pub fn json_runs(out: &Output) -> Vec<serde_json::Value> {
+    stdout(out)
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect()
+}
