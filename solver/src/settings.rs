@@ -683,6 +683,20 @@ settings_table! {
     /// `dᵀ(W + Σ + δw I)d` (Chiang & Zavala's test) or leaves it out (Ipopt's
     /// `no`: `dᵀ(W + Σ)d`).
     neg_curv_test_reg: bool = true, OptionRange::Any, "Chiang & Zavala 2016, Ipopt `neg_curv_test_reg`";
+    /// Static pivoting in the cached LDLᵀ kernel (`linear_solver = cached-ldl`): a
+    /// pivot lost to cancellation, `|d| ≤ static_pivot_tolerance · Σ|terms of d|`,
+    /// is replaced by `±static_pivot_perturbation · max|K_ij|` with the sign a
+    /// correctly regularized KKT matrix has there (+ for a variable, − for a
+    /// constraint row), and the refined solve works against the true matrix. Without
+    /// it, a Hessian block that is singular on its own (a variable with no
+    /// curvature, a rank-deficient quadratic) gives a zero pivot in the unpivoted
+    /// LDLᵀ although the KKT matrix has the right inertia, and the inertia
+    /// correction then perturbs the Hessian by δw ≥ 1e-4 where Ipopt's pivoting
+    /// solver needs none. 0 disables.
+    static_pivot_tolerance: f64 = 0.0, OptionRange::NonNegative, "not in Ipopt (static pivoting as in SuperLU_DIST / PARDISO, with the KKT sign pattern)";
+    /// Size of a statically replaced pivot relative to the largest entry of the KKT
+    /// matrix (see `static_pivot_tolerance`).
+    static_pivot_perturbation: f64 = 1e-8, OptionRange::Positive, "not in Ipopt";
     /// δ̄c. The factorization always keeps at least this on the constraint diagonal
     /// (faer does not pivot across the tree).
     jacobian_regularization_value: f64 = 1e-8, OptionRange::Positive, "W&B 2006 Alg. IC (δ̄c), Ipopt `jacobian_regularization_value`";

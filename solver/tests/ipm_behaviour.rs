@@ -651,3 +651,99 @@ fn curvature_test_keeps_a_wrong_inertia_factorization_whose_step_has_positive_cu
     );
     assert_eq!(tested.x[1], 0.5);
 }
+
+/// Hock–Schittkowski 28: min (x0 + x1)² + (x1 + x2)² s.t. x0 + 2 x1 + 3 x2 = 1, from
+/// (−4, 1, 1). The Hessian [[2, 2, 0], [2, 4, 2], [0, 2, 2]] is singular, the KKT
+/// matrix is not (the constraint covers the Hessian's null vector (1, −1, 1)): a
+/// pivoting LDLᵀ (Ipopt's MA27/MUMPS) solves the quadratic problem in one Newton
+/// step; an unpivoted one meets the zero third pivot of the Hessian block.
+fn hs028() -> Dense {
+    Dense {
+        n: 3,
+        m: 1,
+        x_l: vec![f64::NEG_INFINITY; 3],
+        x_u: vec![f64::INFINITY; 3],
+        g_l: vec![1.0],
+        g_u: vec![1.0],
+        x0: vec![-4.0, 1.0, 1.0],
+        f: Box::new(|x| Ok((x[0] + x[1]).powi(2) + (x[1] + x[2]).powi(2))),
+        grad: Box::new(|x, g| {
+            g[0] = 2.0 * (x[0] + x[1]);
+            g[1] = 2.0 * (x[0] + x[1]) + 2.0 * (x[1] + x[2]);
+            g[2] = 2.0 * (x[1] + x[2]);
+            Ok(())
+        }),
+        g: Box::new(|x, c| {
+            c[0] = x[0] + 2.0 * x[1] + 3.0 * x[2];
+            Ok(())
+        }),
+        jac: Box::new(|_, j| {
+            j.copy_from_slice(&[1.0, 2.0, 3.0]);
+            Ok(())
+        }),
+        hess: Box::new(|_, s, _, h| {
+            // lower triangle, row by row: (0,0) (1,0) (1,1) (2,0) (2,1) (2,2)
+            h.copy_from_slice(&[2.0 * s, 2.0 * s, 4.0 * s, 0.0, 2.0 * s, 2.0 * s]);
+            Ok(())
+        }),
+        mults: None,
+    }
+}
+
+#[test]
+fn static_pivoting_takes_the_newton_step_where_the_hessian_block_alone_is_singular() {
+    let solve = |tol: f64| {
+        let mut s = quiet();
+        s.linear_solver = LinearSolver::CachedLdl;
+        s.static_pivot_tolerance = tol;
+        Solver::new(hs028(), s).unwrap().solve()
+    };
+    let plain = solve(0.0);
+    let pivoted = solve(1e-12);
+    for r in [&plain, &pivoted] {
+        assert_eq!(r.status, SolveStatus::Solved);
+        assert!(r.objective.abs() < 1e-12, "f = {}", r.objective);
+    }
+    // without static pivoting the zero pivot reads as a singular matrix, and the
+    // δw = 1e-4 of the inertia correction spoils the Newton step
+    assert!(
+        plain.iterations >= 2,
+        "plain LDLᵀ: {} iterations",
+        plain.iterations
+    );
+    assert_eq!(
+        pivoted.iterations, 1,
+        "with static pivoting the first step is the exact Newton step"
+    );
+    // the solution: x = (0.5, −0.5, 0.5)
+    for (got, want) in pivoted.x.iter().zip([0.5, -0.5, 0.5]) {
+        assert!((got - want).abs() < 1e-9, "x = {:?}", pivoted.x);
+    }
+}
+
+/// min (x0 + x1 − 1)², unconstrained: the Hessian [[2, 2], [2, 2]] is the whole KKT
+/// matrix and singular, and its second pivot cancels to zero. Static pivoting
+/// replaces it; the gradient lies in the Hessian's range, so the refined step is
+/// consistent and the solve ends at a minimizer (any point of the line).
+#[test]
+fn static_pivoting_on_a_singular_consistent_system_still_solves() {
+    let problem = Dense::unconstrained(
+        2,
+        vec![3.0, 1.0],
+        Box::new(|x| Ok((x[0] + x[1] - 1.0).powi(2))),
+        Box::new(|x, g| {
+            g[0] = 2.0 * (x[0] + x[1] - 1.0);
+            g[1] = g[0];
+            Ok(())
+        }),
+        Box::new(|_, s, _, h| {
+            h.copy_from_slice(&[2.0 * s, 2.0 * s, 2.0 * s]);
+            Ok(())
+        }),
+    );
+    let mut s = quiet();
+    s.static_pivot_tolerance = 1e-12;
+    let r = Solver::new(problem, s).unwrap().solve();
+    assert_eq!(r.status, SolveStatus::Solved);
+    assert!((r.x[0] + r.x[1] - 1.0).abs() < 1e-8, "x = {:?}", r.x);
+}

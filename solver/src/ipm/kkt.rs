@@ -113,6 +113,9 @@ pub(crate) struct Kkt {
     pub n_solves: usize,
     /// Iterative-refinement steps of those solves (one back-substitution each).
     pub n_refinement_steps: usize,
+    /// Solves whose factorization had statically replaced pivots and whose
+    /// refinement did not contract (the matrix was then refactored as singular).
+    pub n_static_pivot_rejects: usize,
     /// Whether the last factorization is usable.
     pub factored: bool,
     /// Residual ratio of the last solve after iterative refinement.
@@ -159,6 +162,20 @@ impl Kkt {
             Some(a) if a.dim == n + m && a.rows == rows && a.cols == cols => solver = a.solver,
             _ => solver.analyze(n + m, &rows, &cols)?,
         }
+        // Static pivoting on the variables' rows (their pivots are positive in a
+        // matrix of inertia (n, m, 0)), not on the constraint rows: a cancelled
+        // constraint pivot means dependent rows, which δc regularizes by design.
+        // Set again on a reused backend, whose split may differ.
+        let signs: Vec<i8> = if settings.static_pivot_tolerance > 0.0 {
+            (0..n + m).map(|i| if i < n { 1 } else { 0 }).collect()
+        } else {
+            Vec::new()
+        };
+        solver.set_static_pivoting(
+            &signs,
+            settings.static_pivot_tolerance,
+            settings.static_pivot_perturbation,
+        )?;
         Ok(Kkt {
             n,
             m,
@@ -215,6 +232,7 @@ impl Kkt {
             n_factorizations: 0,
             n_solves: 0,
             n_refinement_steps: 0,
+            n_static_pivot_rejects: 0,
             factored: false,
             residual_ratio: 0.0,
             curvature_accepted: false,
@@ -698,17 +716,37 @@ impl Kkt {
                 }
                 Ok(())
             };
+            // A factorization with statically replaced pivots is that of a nearby
+            // matrix: at least one correction, and the refined residual must be
+            // small against b itself (`residual_ratio_max · ‖b‖∞`; the normwise
+            // ratio alone is no test here, its ‖K‖∞‖x‖∞ is huge exactly when the
+            // replaced pivot hides a near-singularity). Otherwise the residual ratio
+            // is reported as infinite, and the caller refactors the matrix as
+            // singular (δc, then δw), as without static pivoting.
+            let perturbed = self.solver.perturbed_pivots() > 0;
+            let mut refine_settings = self.refine_settings;
+            if perturbed {
+                refine_settings.min_steps = refine_settings.min_steps.max(1);
+            }
             let outcome = refine_operator(
                 &mut *self.solver,
                 residual,
                 k_norm,
                 b,
                 &mut self.sol,
-                &self.refine_settings,
+                &refine_settings,
                 &mut self.scratch,
             )?;
             self.n_solves += 1;
             self.n_refinement_steps += outcome.steps;
+            let b_inf = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if perturbed
+                && !(outcome.converged
+                    && outcome.residual_inf <= self.refine_settings.residual_ratio_max * b_inf)
+            {
+                self.n_static_pivot_rejects += 1;
+                return Ok(f64::INFINITY);
+            }
             Ok(outcome.residual_ratio)
         })();
         self.time += t.elapsed();

@@ -11,7 +11,10 @@
 //! `L[0..k, 0..k] D[0..k] l = A[0..k, k]` by a sparse triangular solve whose nonzero
 //! pattern is the set of elimination-tree ancestors of the rows of `A[0..k, k]`
 //! below `k`. There is no pivoting: the ordering is fixed (AMD, from faer), as in
-//! faer's kernels, and a zero pivot is reported as a singular matrix.
+//! faer's kernels, and a zero pivot is reported as a singular matrix — unless
+//! static pivoting is on ([`CachedLdl::set_static_pivoting`]): then a pivot lost to
+//! cancellation is replaced by a small one of the sign the caller expects, and the
+//! caller's iterative refinement against the true matrix removes the difference.
 
 use super::LinSolveError;
 
@@ -38,6 +41,16 @@ pub(crate) struct CachedLdl {
     d: Vec<f64>,
     /// Dense work vector of the row solves (all zero between rows).
     work: Vec<f64>,
+    /// Static pivoting: the expected sign (+1 / −1) of every pivot, elimination
+    /// order, 0 where a cancelled pivot is to be reported as zero; empty when off.
+    pivot_sign: Vec<i8>,
+    /// A pivot `d` with `|d| <= static_tolerance · a` is lost, `a` being the
+    /// largest magnitude of the row's entries `A[0..=k, k]` of the matrix.
+    static_tolerance: f64,
+    /// Such a pivot becomes `sign · static_perturbation · a`.
+    static_perturbation: f64,
+    /// Pivots replaced in the last factorization.
+    n_perturbed: usize,
 }
 
 const NONE: u32 = u32::MAX;
@@ -145,7 +158,52 @@ impl CachedLdl {
             l_val: vec![0.0; nnz],
             d: vec![0.0; dim],
             work: vec![0.0; dim],
+            pivot_sign: Vec::new(),
+            static_tolerance: 0.0,
+            static_perturbation: 0.0,
+            n_perturbed: 0,
         })
+    }
+
+    /// Turns static pivoting on (`signs` has one entry per row, elimination order,
+    /// each +1 or −1: the sign the pivot of a correctly regularized matrix has, or
+    /// 0: no replacement in this row) or off (`signs` empty). A pivot with
+    /// `|d| <= tolerance · a`, `a` the largest magnitude among the row's own entries
+    /// `A[0..=k, k]`, is replaced by `sign · perturbation · a` (a pivot none of
+    /// whose terms was nonzero stays zero). Errors on a length or value mismatch.
+    pub(crate) fn set_static_pivoting(
+        &mut self,
+        signs: Vec<i8>,
+        tolerance: f64,
+        perturbation: f64,
+    ) -> Result<(), LinSolveError> {
+        if !signs.is_empty() && signs.len() != self.dim {
+            return Err(LinSolveError::Usage(format!(
+                "static pivoting: {} signs for dimension {}",
+                signs.len(),
+                self.dim
+            )));
+        }
+        if signs.iter().any(|&s| !(-1..=1).contains(&s)) {
+            return Err(LinSolveError::Usage(
+                "static pivoting: every sign must be +1, -1 or 0".into(),
+            ));
+        }
+        if !(tolerance >= 0.0 && perturbation > 0.0 && perturbation.is_finite()) {
+            return Err(LinSolveError::Usage(format!(
+                "static pivoting: tolerance {tolerance} must be >= 0 and perturbation \
+                 {perturbation} finite and > 0"
+            )));
+        }
+        self.pivot_sign = signs;
+        self.static_tolerance = tolerance;
+        self.static_perturbation = perturbation;
+        Ok(())
+    }
+
+    /// Pivots that static pivoting replaced in the last factorization.
+    pub(crate) fn perturbed_pivots(&self) -> usize {
+        self.n_perturbed
     }
 
     /// Entries of L (strictly lower) plus the pivots.
@@ -162,12 +220,38 @@ impl CachedLdl {
     /// `col_ptr` / `row_idx`). Returns `false` at a zero or non-finite pivot (the
     /// matrix is singular as far as this unpivoted factorization can tell).
     pub(crate) fn factor(&mut self, col_ptr: &[usize], row_idx: &[usize], values: &[f64]) -> bool {
+        self.n_perturbed = 0;
+        if self.pivot_sign.is_empty() {
+            self.factor_with::<false>(col_ptr, row_idx, values)
+        } else {
+            self.factor_with::<true>(col_ptr, row_idx, values)
+        }
+    }
+
+    /// The factorization loop; `STATIC` adds the cancellation test of every pivot
+    /// (a separate instance, so that the plain loop carries no extra work).
+    fn factor_with<const STATIC: bool>(
+        &mut self,
+        col_ptr: &[usize],
+        row_idx: &[usize],
+        values: &[f64],
+    ) -> bool {
         let x = &mut self.work;
         for k in 0..self.dim {
+            // `own`: the largest magnitude among the row's own entries (static
+            // pivoting's scale), gathered in the same pass
+            let mut own = 0.0f64;
             for p in col_ptr[k]..col_ptr[k + 1] {
                 x[row_idx[p]] += values[p];
+                if STATIC {
+                    own = own.max(values[p].abs());
+                }
             }
             let mut d = x[k];
+            // whether any term of d is nonzero (a pivot with none is structurally
+            // zero: the variable has no curvature and no coupling yet, and the
+            // matrix may well be singular there)
+            let mut has_terms = d != 0.0;
             x[k] = 0.0;
             for t in self.row_ptr[k]..self.row_ptr[k + 1] {
                 let j = self.row_col[t] as usize;
@@ -180,8 +264,22 @@ impl CachedLdl {
                     x[i as usize] -= l * yj;
                 }
                 let l_kj = yj / self.d[j];
-                d -= l_kj * yj;
+                let update = l_kj * yj;
+                d -= update;
+                if STATIC {
+                    has_terms |= update != 0.0;
+                }
                 self.l_val[slot] = l_kj;
+            }
+            if STATIC && self.pivot_sign[k] != 0 && has_terms && d.is_finite() {
+                // The test is on the scale of the row's own entries, not on the
+                // magnitude of the terms of d: those include the 1/δc of eliminated
+                // constraint rows, and a pivot that is the difference of such terms
+                // is accurate only to ε times them, but it is not lost.
+                if d.abs() <= self.static_tolerance * own {
+                    d = f64::from(self.pivot_sign[k]) * self.static_perturbation * own;
+                    self.n_perturbed += 1;
+                }
             }
             if d == 0.0 || !d.is_finite() {
                 // leave the work vector clean for the next factorization
@@ -284,6 +382,50 @@ mod tests {
         let ok = [1.0, 1.0, 2.0];
         assert!(f.factor(&cp, &ri, &ok));
         assert_eq!(f.pivots(), &[1.0, 1.0]);
+    }
+
+    #[test]
+    fn static_pivoting_replaces_a_cancelled_pivot_by_the_expected_sign() {
+        // [[H, Jᵀ], [J, 0]] with H = [[1, 1], [1, 1]] singular and J = [1, -1]: the
+        // KKT matrix is nonsingular with inertia (2, 1), but the second pivot of H
+        // cancels to exactly zero in this order.
+        let a = vec![
+            vec![1.0, 1.0, 1.0],
+            vec![1.0, 1.0, -1.0],
+            vec![1.0, -1.0, 0.0],
+        ];
+        let (cp, ri, v) = upper_csc(&a);
+        let mut f = CachedLdl::analyze(3, &cp, &ri).unwrap();
+        assert!(!f.factor(&cp, &ri, &v), "without static pivoting the pivot is zero");
+        f.set_static_pivoting(vec![1, 1, -1], 1e-13, 1e-8).unwrap();
+        assert!(f.factor(&cp, &ri, &v));
+        assert_eq!(f.perturbed_pivots(), 1);
+        let signs: Vec<bool> = f.pivots().iter().map(|d| *d > 0.0).collect();
+        assert_eq!(signs, [true, true, false], "pivots {:?}", f.pivots());
+        // the factor is of a matrix 2e-8 away: one solve is accurate to about that
+        let x_true = [1.0, 2.0, -1.0];
+        let mut b: Vec<f64> = a
+            .iter()
+            .map(|row| row.iter().zip(&x_true).map(|(p, q)| p * q).sum())
+            .collect();
+        f.solve_in_place(&mut b);
+        for (got, want) in b.iter().zip(&x_true) {
+            assert!((got - want).abs() < 1e-6, "{got} vs {want}");
+        }
+        // a pivot of the wrong sign that is not a cancellation is kept
+        let b_ind = vec![vec![1.0, 0.0], vec![0.0, -1.0]];
+        let (cp, ri, v) = upper_csc(&b_ind);
+        let mut g = CachedLdl::analyze(2, &cp, &ri).unwrap();
+        g.set_static_pivoting(vec![1, 1], 1e-10, 1e-8).unwrap();
+        assert!(g.factor(&cp, &ri, &v));
+        assert_eq!(g.perturbed_pivots(), 0);
+        assert_eq!(g.pivots(), &[1.0, -1.0]);
+        assert!(g.set_static_pivoting(vec![1], 1e-10, 1e-8).is_err());
+        assert!(g.set_static_pivoting(vec![1, 2], 1e-10, 1e-8).is_err());
+        // sign 0: the cancelled pivot is reported, as without static pivoting
+        let (cp, ri, v) = upper_csc(&a);
+        f.set_static_pivoting(vec![1, 0, -1], 1e-10, 1e-8).unwrap();
+        assert!(!f.factor(&cp, &ri, &v));
     }
 
     #[test]

@@ -547,6 +547,41 @@ impl KktSolver for FaerLdl {
         Ok(inertia)
     }
 
+    fn set_static_pivoting(
+        &mut self,
+        signs: &[i8],
+        tolerance: f64,
+        perturbation: f64,
+    ) -> Result<bool, LinSolveError> {
+        let a = self.analysis.as_mut().ok_or_else(|| {
+            LinSolveError::Usage("set_static_pivoting called before analyze".into())
+        })?;
+        let Some(kernel) = a.cached.as_mut() else {
+            // faer's own kernels do not expose their pivots during the factorization
+            return Ok(false);
+        };
+        if !signs.is_empty() && signs.len() != a.dim {
+            return Err(LinSolveError::Usage(format!(
+                "static pivoting: {} signs for dimension {}",
+                signs.len(),
+                a.dim
+            )));
+        }
+        let mut permuted = vec![1i8; if signs.is_empty() { 0 } else { a.dim }];
+        for (i, &s) in signs.iter().enumerate() {
+            permuted[a.inverse[i]] = s;
+        }
+        kernel.set_static_pivoting(permuted, tolerance, perturbation)?;
+        Ok(true)
+    }
+
+    fn perturbed_pivots(&self) -> usize {
+        self.analysis
+            .as_ref()
+            .and_then(|a| a.cached.as_ref())
+            .map_or(0, |k| k.perturbed_pivots())
+    }
+
     fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinSolveError> {
         let par = self.options.par();
         let a = self

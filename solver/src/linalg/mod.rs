@@ -59,4 +59,25 @@ pub trait KktSolver: Send {
     fn factor(&mut self, values: &[f64]) -> Result<Inertia, LinSolveError>;
     /// Solves `K x = rhs` in place with the last successful factorization.
     fn solve_in_place(&mut self, rhs: &mut [f64]) -> Result<(), LinSolveError>;
+    /// Static pivoting for the factorizations after this call (until the next
+    /// `analyze`): `signs[i]` (+1 / −1, one per row of the caller's numbering) is the
+    /// sign row `i`'s pivot has when the matrix is regularized as intended (0: no
+    /// replacement in row `i`); a pivot
+    /// lost to cancellation (`|d| <= tolerance · Σ|terms|`) becomes
+    /// `signs[i] · perturbation · max|K_ij|`, and the factor is then that of a nearby
+    /// matrix, so the caller must refine against the true one. `signs` empty turns
+    /// it off. Returns whether the backend supports it (the default: no).
+    fn set_static_pivoting(
+        &mut self,
+        _signs: &[i8],
+        _tolerance: f64,
+        _perturbation: f64,
+    ) -> Result<bool, LinSolveError> {
+        Ok(false)
+    }
+    /// Pivots that static pivoting replaced in the last factorization (0 if off or
+    /// unsupported).
+    fn perturbed_pivots(&self) -> usize {
+        0
+    }
 }
