@@ -692,8 +692,12 @@ settings_table! {
     /// curvature, a rank-deficient quadratic) gives a zero pivot in the unpivoted
     /// LDLᵀ although the KKT matrix has the right inertia, and the inertia
     /// correction then perturbs the Hessian by δw ≥ 1e-4 where Ipopt's pivoting
-    /// solver needs none. 0 disables.
-    static_pivot_tolerance: f64 = 0.0, OptionRange::NonNegative, "not in Ipopt (static pivoting as in SuperLU_DIST / PARDISO, with the KKT sign pattern)";
+    /// solver needs none. 0 disables. Measured (session 8): the 65 visible `.nl`
+    /// problems all solved, geometric-mean iterations 1.006× → 0.957× Ipopt's
+    /// (HS 28 3 → 1, HS 48 2 → 1, QBANDM 94 → 66, QSCORPIO 42 → 25), the larger
+    /// MM set 50 → 51 solved (QGFRDXPN), the planner NLP unchanged (no pivot of
+    /// it cancels).
+    static_pivot_tolerance: f64 = 1e-12, OptionRange::NonNegative, "not in Ipopt (static pivoting as in SuperLU_DIST / PARDISO, with the KKT sign pattern)";
     /// Size of a statically replaced pivot relative to the largest entry of the KKT
     /// matrix (see `static_pivot_tolerance`).
     static_pivot_perturbation: f64 = 1e-8, OptionRange::Positive, "not in Ipopt";

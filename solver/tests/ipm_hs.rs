@@ -1240,6 +1240,17 @@ impl polyfly_solver::linalg::KktSolver for CountingBackend {
     ) -> Result<(), polyfly_solver::linalg::LinSolveError> {
         self.0.solve_in_place(rhs)
     }
+    fn set_static_pivoting(
+        &mut self,
+        signs: &[i8],
+        tolerance: f64,
+        perturbation: f64,
+    ) -> Result<bool, polyfly_solver::linalg::LinSolveError> {
+        self.0.set_static_pivoting(signs, tolerance, perturbation)
+    }
+    fn perturbed_pivots(&self) -> usize {
+        self.0.perturbed_pivots()
+    }
 }
 
 fn counting_backend() -> Box<dyn polyfly_solver::linalg::KktSolver> {

@@ -396,7 +396,10 @@ mod tests {
         ];
         let (cp, ri, v) = upper_csc(&a);
         let mut f = CachedLdl::analyze(3, &cp, &ri).unwrap();
-        assert!(!f.factor(&cp, &ri, &v), "without static pivoting the pivot is zero");
+        assert!(
+            !f.factor(&cp, &ri, &v),
+            "without static pivoting the pivot is zero"
+        );
         f.set_static_pivoting(vec![1, 1, -1], 1e-13, 1e-8).unwrap();
         assert!(f.factor(&cp, &ri, &v));
         assert_eq!(f.perturbed_pivots(), 1);

@@ -66,7 +66,8 @@ pub trait KktSolver: Send {
     /// lost to cancellation (`|d| <= tolerance · Σ|terms|`) becomes
     /// `signs[i] · perturbation · max|K_ij|`, and the factor is then that of a nearby
     /// matrix, so the caller must refine against the true one. `signs` empty turns
-    /// it off. Returns whether the backend supports it (the default: no).
+    /// it off. Returns whether the backend supports it (the default: no; a backend
+    /// that wraps another must forward this and [`KktSolver::perturbed_pivots`]).
     fn set_static_pivoting(
         &mut self,
         _signs: &[i8],
