@@ -684,19 +684,22 @@ settings_table! {
     /// `no`: `dᵀ(W + Σ)d`).
     neg_curv_test_reg: bool = true, OptionRange::Any, "Chiang & Zavala 2016, Ipopt `neg_curv_test_reg`";
     /// Static pivoting in the cached LDLᵀ kernel (`linear_solver = cached-ldl`): a
-    /// pivot lost to cancellation, `|d| ≤ static_pivot_tolerance · Σ|terms of d|`,
-    /// is replaced by `±static_pivot_perturbation · max|K_ij|` with the sign a
-    /// correctly regularized KKT matrix has there (+ for a variable, − for a
-    /// constraint row), and the refined solve works against the true matrix. Without
-    /// it, a Hessian block that is singular on its own (a variable with no
-    /// curvature, a rank-deficient quadratic) gives a zero pivot in the unpivoted
-    /// LDLᵀ although the KKT matrix has the right inertia, and the inertia
-    /// correction then perturbs the Hessian by δw ≥ 1e-4 where Ipopt's pivoting
-    /// solver needs none. 0 disables. Measured (session 8): the 65 visible `.nl`
-    /// problems all solved, geometric-mean iterations 1.006× → 0.957× Ipopt's
-    /// (HS 28 3 → 1, HS 48 2 → 1, QBANDM 94 → 66, QSCORPIO 42 → 25), the larger
-    /// MM set 50 → 51 solved (QGFRDXPN), the planner NLP unchanged (no pivot of
-    /// it cancels).
+    /// variable's pivot lost to cancellation, `|d| ≤ static_pivot_tolerance · a`
+    /// (`a` the largest entry of its row in the elimination order's column, or of
+    /// its whole row when no term of `d` was nonzero), is replaced by
+    /// `+static_pivot_perturbation · a` (the sign a variable's pivot has in a matrix
+    /// of inertia (n, m, 0); constraint rows are left to δc). The solve with such a
+    /// factorization refines against the true matrix and must reach a residual of
+    /// `residual_ratio_max · ‖b‖∞`; otherwise the matrix is refactored as singular
+    /// (δc, then δw), as without static pivoting. Without it, a Hessian block that
+    /// is singular on its own (a variable with no curvature, a rank-deficient
+    /// quadratic) gives a zero pivot in the unpivoted LDLᵀ although the KKT matrix
+    /// has the right inertia, and the inertia correction then perturbs the Hessian
+    /// by δw ≥ 1e-4 where Ipopt's pivoting solver needs none. 0 disables.
+    /// Measured (session 8): the 65 visible `.nl` problems all solved,
+    /// geometric-mean iterations 1.006× → 0.936× Ipopt's (HS 6 11 → 5, HS 28 3 → 1,
+    /// QBANDM 94 → 66, QSCORPIO 42 → 25), the planner NLP unchanged (none of its
+    /// pivots cancels).
     static_pivot_tolerance: f64 = 1e-12, OptionRange::NonNegative, "not in Ipopt (static pivoting as in SuperLU_DIST / PARDISO, with the KKT sign pattern)";
     /// Size of a statically replaced pivot relative to the largest entry of the KKT
     /// matrix (see `static_pivot_tolerance`).

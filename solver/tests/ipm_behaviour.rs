@@ -690,6 +690,41 @@ fn hs028() -> Dense {
     }
 }
 
+/// Hock–Schittkowski 6: min (1 − x0)² s.t. 10 (x1 − x0²) = 0, from (−1.2, 1). x1 has
+/// no curvature at all: if the ordering eliminates it first, its pivot is a zero
+/// with no term (Ipopt: 5 iterations).
+fn hs006() -> Dense {
+    Dense {
+        n: 2,
+        m: 1,
+        x_l: vec![f64::NEG_INFINITY; 2],
+        x_u: vec![f64::INFINITY; 2],
+        g_l: vec![0.0],
+        g_u: vec![0.0],
+        x0: vec![-1.2, 1.0],
+        f: Box::new(|x| Ok((1.0 - x[0]).powi(2))),
+        grad: Box::new(|x, g| {
+            g[0] = -2.0 * (1.0 - x[0]);
+            g[1] = 0.0;
+            Ok(())
+        }),
+        g: Box::new(|x, c| {
+            c[0] = 10.0 * (x[1] - x[0] * x[0]);
+            Ok(())
+        }),
+        jac: Box::new(|x, j| {
+            j[0] = -20.0 * x[0];
+            j[1] = 10.0;
+            Ok(())
+        }),
+        hess: Box::new(|_, s, lambda, h| {
+            h.copy_from_slice(&[2.0 * s - 20.0 * lambda[0], 0.0, 0.0]);
+            Ok(())
+        }),
+        mults: None,
+    }
+}
+
 #[test]
 fn static_pivoting_takes_the_newton_step_where_the_hessian_block_alone_is_singular() {
     let solve = |tol: f64| {
@@ -719,6 +754,23 @@ fn static_pivoting_takes_the_newton_step_where_the_hessian_block_alone_is_singul
     for (got, want) in pivoted.x.iter().zip([0.5, -0.5, 0.5]) {
         assert!((got - want).abs() < 1e-9, "x = {:?}", pivoted.x);
     }
+    // HS 6: the zero pivot without any term takes its row's scale
+    let solve6 = |tol: f64| {
+        let mut s = quiet();
+        s.static_pivot_tolerance = tol;
+        Solver::new(hs006(), s).unwrap().solve()
+    };
+    let (plain, pivoted) = (solve6(0.0), solve6(1e-12));
+    for r in [&plain, &pivoted] {
+        assert_eq!(r.status, SolveStatus::Solved);
+        assert!((r.x[0] - 1.0).abs() < 1e-6, "x = {:?}", r.x);
+    }
+    assert!(
+        pivoted.iterations < plain.iterations,
+        "HS 6: {} iterations with static pivoting, {} without",
+        pivoted.iterations,
+        plain.iterations
+    );
 }
 
 /// min (x0 + x1 − 1)², unconstrained: the Hessian [[2, 2], [2, 2]] is the whole KKT

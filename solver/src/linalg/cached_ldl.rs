@@ -45,12 +45,16 @@ pub(crate) struct CachedLdl {
     /// order, 0 where a cancelled pivot is to be reported as zero; empty when off.
     pivot_sign: Vec<i8>,
     /// A pivot `d` with `|d| <= static_tolerance · a` is lost, `a` being the
-    /// largest magnitude of the row's entries `A[0..=k, k]` of the matrix.
+    /// largest magnitude of the row's entries `A[0..=k, k]` of the matrix (of the
+    /// whole row when no term of `d` was nonzero).
     static_tolerance: f64,
     /// Such a pivot becomes `sign · static_perturbation · a`.
     static_perturbation: f64,
     /// Pivots replaced in the last factorization.
     n_perturbed: usize,
+    /// The largest magnitude in each row of the full symmetric matrix, computed
+    /// only when a pivot without any nonzero term needs it.
+    row_scale: Vec<f64>,
 }
 
 const NONE: u32 = u32::MAX;
@@ -162,6 +166,7 @@ impl CachedLdl {
             static_tolerance: 0.0,
             static_perturbation: 0.0,
             n_perturbed: 0,
+            row_scale: Vec::new(),
         })
     }
 
@@ -169,8 +174,9 @@ impl CachedLdl {
     /// each +1 or −1: the sign the pivot of a correctly regularized matrix has, or
     /// 0: no replacement in this row) or off (`signs` empty). A pivot with
     /// `|d| <= tolerance · a`, `a` the largest magnitude among the row's own entries
-    /// `A[0..=k, k]`, is replaced by `sign · perturbation · a` (a pivot none of
-    /// whose terms was nonzero stays zero). Errors on a length or value mismatch.
+    /// `A[0..=k, k]` (of its whole row in the symmetric matrix when none of the
+    /// pivot's terms was nonzero), is replaced by `sign · perturbation · a`; a row
+    /// without any nonzero entry keeps its zero pivot. Errors on a length or value mismatch.
     pub(crate) fn set_static_pivoting(
         &mut self,
         signs: Vec<i8>,
@@ -237,6 +243,7 @@ impl CachedLdl {
         values: &[f64],
     ) -> bool {
         let x = &mut self.work;
+        let mut row_scale_ready = false;
         for k in 0..self.dim {
             // `own`: the largest magnitude among the row's own entries (static
             // pivoting's scale), gathered in the same pass
@@ -271,13 +278,24 @@ impl CachedLdl {
                 }
                 self.l_val[slot] = l_kj;
             }
-            if STATIC && self.pivot_sign[k] != 0 && has_terms && d.is_finite() {
+            if STATIC && self.pivot_sign[k] != 0 && d.is_finite() {
                 // The test is on the scale of the row's own entries, not on the
                 // magnitude of the terms of d: those include the 1/δc of eliminated
                 // constraint rows, and a pivot that is the difference of such terms
-                // is accurate only to ε times them, but it is not lost.
-                if d.abs() <= self.static_tolerance * own {
-                    d = f64::from(self.pivot_sign[k]) * self.static_perturbation * own;
+                // is accurate only to ε times them, but it is not lost. A pivot with
+                // no nonzero term (a variable without curvature eliminated before
+                // every row it couples to) takes the scale of its whole row.
+                let scale = if has_terms {
+                    own
+                } else {
+                    if !row_scale_ready {
+                        full_row_scales(col_ptr, row_idx, values, &mut self.row_scale);
+                        row_scale_ready = true;
+                    }
+                    self.row_scale[k]
+                };
+                if d.abs() <= self.static_tolerance * scale && scale > 0.0 {
+                    d = f64::from(self.pivot_sign[k]) * self.static_perturbation * scale;
                     self.n_perturbed += 1;
                 }
             }
@@ -313,6 +331,21 @@ impl CachedLdl {
                 s -= l * y[i as usize];
             }
             y[j] = s;
+        }
+    }
+}
+
+/// `scales[i]` = the largest `|A_ij|` of row `i` of the symmetric matrix given by
+/// its upper triangle in CSC form.
+fn full_row_scales(col_ptr: &[usize], row_idx: &[usize], values: &[f64], scales: &mut Vec<f64>) {
+    let dim = col_ptr.len() - 1;
+    scales.clear();
+    scales.resize(dim, 0.0);
+    for k in 0..dim {
+        for p in col_ptr[k]..col_ptr[k + 1] {
+            let (i, v) = (row_idx[p], values[p].abs());
+            scales[i] = scales[i].max(v);
+            scales[k] = scales[k].max(v);
         }
     }
 }
@@ -429,6 +462,27 @@ mod tests {
         let (cp, ri, v) = upper_csc(&a);
         f.set_static_pivoting(vec![1, 0, -1], 1e-10, 1e-8).unwrap();
         assert!(!f.factor(&cp, &ri, &v));
+    }
+
+    #[test]
+    fn static_pivoting_scales_a_pivot_without_terms_by_its_whole_row() {
+        // a variable without curvature eliminated first: its pivot is 0 with no term
+        // at all; the row's only entry is the coupling 10 to the constraint row
+        let a = vec![vec![0.0, 10.0], vec![10.0, -1e-8]];
+        let (cp, ri, v) = upper_csc(&a);
+        let mut f = CachedLdl::analyze(2, &cp, &ri).unwrap();
+        assert!(!f.factor(&cp, &ri, &v));
+        f.set_static_pivoting(vec![1, -1], 1e-12, 1e-8).unwrap();
+        assert!(f.factor(&cp, &ri, &v));
+        assert_eq!(f.perturbed_pivots(), 1);
+        assert!((f.pivots()[0] - 1e-7).abs() < 1e-20, "{:?}", f.pivots());
+        assert!(f.pivots()[1] < 0.0);
+        // an empty row (no entry anywhere) keeps its zero pivot: singular
+        let e = vec![vec![0.0, 0.0], vec![0.0, 1.0]];
+        let (cp, ri, v) = upper_csc(&e);
+        let mut g = CachedLdl::analyze(2, &cp, &ri).unwrap();
+        g.set_static_pivoting(vec![1, 1], 1e-12, 1e-8).unwrap();
+        assert!(!g.factor(&cp, &ri, &v));
     }
 
     #[test]
