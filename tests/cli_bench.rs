@@ -48,9 +48,15 @@ fn json_prints_one_object_per_run() {
     for r in &runs {
         assert_eq!(r["iterations"], 3);
         assert_eq!(r["status"], "max_iterations");
-        // The 11 keys of the contract, the 7 of continuous safety and the 3 of
-        // the solver's work (factorizations, evaluation_s, linear_algebra_s).
-        assert_eq!(r.as_object().unwrap().len(), 21, "{r}");
+        // The 11 keys of the contract, the 7 of continuous safety, the 3 of
+        // the solver's work (factorizations, evaluation_s, linear_algebra_s) and
+        // the 2 of the plan's front end (guess_time_s, warm_start_time_s).
+        assert_eq!(
+            r.as_object().unwrap().len(),
+            common::SUMMARY_KEYS.len(),
+            "{r}"
+        );
+        assert_eq!(common::SUMMARY_KEYS.len(), 23);
         for key in common::SUMMARY_KEYS {
             assert!(r.get(key).is_some(), "{key} missing: {r}");
         }

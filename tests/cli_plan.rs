@@ -221,6 +221,16 @@ fn plan_json_and_out_files() {
         split <= summary["solver_time_s"].as_f64().unwrap() + 1e-9,
         "{summary}"
     );
+    // The front end (guess, warm start) and the solves are disjoint parts of the
+    // plan call, and the tiny scene's obstacles give the warm start work to do.
+    let part = |key: &str| summary[key].as_f64().unwrap();
+    assert!(part("warm_start_time_s") > 0.0, "{summary}");
+    assert!(part("guess_time_s") >= 0.0, "{summary}");
+    assert!(
+        part("guess_time_s") + part("warm_start_time_s") + part("solver_time_s")
+            <= part("total_time_s") + 1e-9,
+        "{summary}"
+    );
     let status = summary["status"].as_str().unwrap();
     let expected_code = if status == "solved" || status == "acceptable" {
         0

@@ -71,6 +71,11 @@ pub struct PlanSummary {
     pub solver_time_s: f64,
     /// Wall time of the whole plan call, s (= `solve_time_s`).
     pub total_time_s: f64,
+    /// Wall time of the initial guess (A* and the time allocation), s.
+    pub guess_time_s: f64,
+    /// Wall time of the dual warm starts (the SOCPs of every new collision block,
+    /// all rounds), s.
+    pub warm_start_time_s: f64,
     /// `continuous` (the margin certified over the whole motion) or `knots`.
     pub safety: String,
     /// Solves run (1 + the re-solves that added rows inside steps).
@@ -115,6 +120,8 @@ impl PlanSummary {
             solve_time_s: plan.stats.total_time_s,
             solver_time_s: plan.stats.solve_time_s,
             total_time_s: plan.stats.total_time_s,
+            guess_time_s: plan.stats.guess_time_s,
+            warm_start_time_s: plan.stats.warm_start_time_s,
             safety: plan.safety.as_str().to_string(),
             safety_rounds: plan.stats.safety_rounds,
             objective: plan.objective,

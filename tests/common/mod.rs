@@ -15,7 +15,7 @@ pub fn polyfly(args: &[&str]) -> Output {
 /// The keys of `plan --json`, which every `bench --json` line carries too (the
 /// table runs add `variant`, `trial`, `seed`).
 #[allow(dead_code)]
-pub const SUMMARY_KEYS: [&str; 21] = [
+pub const SUMMARY_KEYS: [&str; 23] = [
     "scene",
     "model",
     "status",
@@ -32,6 +32,8 @@ pub const SUMMARY_KEYS: [&str; 21] = [
     "continuous_bound_violation",
     "solver_time_s",
     "total_time_s",
+    "guess_time_s",
+    "warm_start_time_s",
     "safety",
     "safety_rounds",
     "factorizations",

@@ -113,6 +113,10 @@ pub struct RunMetrics {
     pub margin_certified: bool,
     /// Wall time of the NLP solves alone, s.
     pub solver_time_s: f64,
+    /// Wall time of the initial guess, s.
+    pub guess_time_s: f64,
+    /// Wall time of the dual warm starts, s.
+    pub warm_start_time_s: f64,
     /// Where the margin was kept.
     pub safety: crate::scene::Safety,
     /// Solves run (1 + the continuous-safety re-solves).
@@ -145,6 +149,8 @@ impl RunMetrics {
             margin_certified: plan.clearance.certified_m
                 >= plan.margin_m - crate::output::MARGIN_CERTIFIED_TOLERANCE,
             solver_time_s: plan.stats.solve_time_s,
+            guess_time_s: plan.stats.guess_time_s,
+            warm_start_time_s: plan.stats.warm_start_time_s,
             safety: plan.safety,
             safety_rounds: plan.stats.safety_rounds,
             continuous_bound_violation: plan.feasibility.continuous_bound_violation,
@@ -294,6 +300,8 @@ impl RunRecord {
             continuous_bound_violation: m.continuous_bound_violation,
             solver_time_s: m.solver_time_s,
             total_time_s: m.solve_time_s,
+            guess_time_s: m.guess_time_s,
+            warm_start_time_s: m.warm_start_time_s,
             safety: m.safety.as_str().to_string(),
             safety_rounds: m.safety_rounds,
             factorizations: m.factorizations,
@@ -362,6 +370,8 @@ impl RunRecord {
                 "certified_clearance_m": float_bits(m.certified_clearance_m),
                 "margin_certified": m.margin_certified,
                 "solver_time_s": float_bits(m.solver_time_s),
+                "guess_time_s": float_bits(m.guess_time_s),
+                "warm_start_time_s": float_bits(m.warm_start_time_s),
                 "safety": m.safety.as_str(),
                 "safety_rounds": m.safety_rounds,
                 "continuous_bound_violation": float_bits(m.continuous_bound_violation),
@@ -512,6 +522,8 @@ impl RunRecord {
             certified_clearance_m: float_of(m, "certified_clearance_m")?,
             margin_certified: flag_of(m, "margin_certified")?,
             solver_time_s: float_of(m, "solver_time_s")?,
+            guess_time_s: float_of(m, "guess_time_s")?,
+            warm_start_time_s: float_of(m, "warm_start_time_s")?,
             safety: crate::scene::Safety::parse(&safety)
                 .ok_or_else(|| bad(&format!("unknown safety `{safety}`")))?,
             safety_rounds: count_of(m, "safety_rounds")?,

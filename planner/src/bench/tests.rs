@@ -43,6 +43,8 @@ fn planned(
             certified_clearance_m: continuous_m,
             margin_certified: continuous_m >= 0.099,
             solver_time_s: iterations as f64 / 200.0,
+            guess_time_s: 0.001,
+            warm_start_time_s: iterations as f64 / 1000.0,
             safety: crate::scene::Safety::Continuous,
             safety_rounds: 1,
             continuous_bound_violation: 0.0,
