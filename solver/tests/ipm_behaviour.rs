@@ -799,3 +799,100 @@ fn static_pivoting_on_a_singular_consistent_system_still_solves() {
     assert_eq!(r.status, SolveStatus::Solved);
     assert!((r.x[0] + r.x[1] - 1.0).abs() < 1e-8, "x = {:?}", r.x);
 }
+
+/// Hock–Schittkowski 16: min 100 (x1 − x0²)² + (1 − x0)² s.t. x0 + x1² ≥ 0,
+/// x0² + x1 ≥ 0, −0.5 ≤ x0 ≤ 0.5, x1 ≤ 1, from (−2, 1), which lies outside the
+/// bounds. f* = 0.25 at (0.5, 0.25); there is a second local minimum, 23.1447.
+fn hs016() -> Dense {
+    Dense {
+        n: 2,
+        m: 2,
+        x_l: vec![-0.5, f64::NEG_INFINITY],
+        x_u: vec![0.5, 1.0],
+        g_l: vec![0.0, 0.0],
+        g_u: vec![f64::INFINITY; 2],
+        x0: vec![-2.0, 1.0],
+        f: Box::new(|x| Ok(100.0 * (x[1] - x[0] * x[0]).powi(2) + (1.0 - x[0]).powi(2))),
+        grad: Box::new(|x, g| {
+            g[0] = -400.0 * x[0] * (x[1] - x[0] * x[0]) - 2.0 * (1.0 - x[0]);
+            g[1] = 200.0 * (x[1] - x[0] * x[0]);
+            Ok(())
+        }),
+        g: Box::new(|x, c| {
+            c[0] = x[0] + x[1] * x[1];
+            c[1] = x[0] * x[0] + x[1];
+            Ok(())
+        }),
+        jac: Box::new(|x, j| {
+            j.copy_from_slice(&[1.0, 2.0 * x[1], 2.0 * x[0], 1.0]);
+            Ok(())
+        }),
+        hess: Box::new(|x, s, lambda, h| {
+            h[0] = s * (1200.0 * x[0] * x[0] - 400.0 * x[1] + 2.0) + 2.0 * lambda[1];
+            h[1] = -400.0 * s * x[0];
+            h[2] = 200.0 * s + 2.0 * lambda[0];
+            Ok(())
+        }),
+        mults: None,
+    }
+}
+
+/// The gradient-based scaling is computed at the user's x₀, as Ipopt's, not at x₀
+/// pushed into the bounds: for HS 16 the two differ 16-fold (‖∇f‖∞ 2406 at
+/// (−2, 1), 151 at (−0.495, 1)), and from the pushed point's scaling the solve ends
+/// at the other local minimum (23.1447, Ipopt 3.11: 0.25).
+#[test]
+fn nlp_scaling_is_computed_at_the_users_start_point() {
+    let r = Solver::new(hs016(), quiet()).unwrap().solve();
+    assert_eq!(r.status, SolveStatus::Solved);
+    assert!((r.objective - 0.25).abs() < 1e-6, "f = {}", r.objective);
+    // without scaling both starts are alike: the scaling decides
+    let mut s = quiet();
+    s.nlp_scaling_method = polyfly_solver::NlpScalingMethod::None;
+    let unscaled = Solver::new(hs016(), s).unwrap().solve();
+    assert_eq!(unscaled.status, SolveStatus::Solved);
+    assert!(
+        (unscaled.objective - 0.25).abs() > 1.0,
+        "unscaled f = {}",
+        unscaled.objective
+    );
+}
+
+/// Where the functions cannot be evaluated at the user's x₀ (outside the bounds and
+/// outside the domain), the scaling falls back to the pushed point and the solve
+/// goes on: min x − ln x over x ≥ 0.1 from x₀ = −1 (x* = 1, f* = 1).
+#[test]
+fn nlp_scaling_falls_back_to_the_pushed_point_outside_the_domain() {
+    let outside = |x: &[f64]| {
+        if x[0] <= 0.0 {
+            Err(EvalError::new("ln of a nonpositive number"))
+        } else {
+            Ok(())
+        }
+    };
+    let p = Dense {
+        n: 1,
+        m: 0,
+        x_l: vec![0.1],
+        x_u: vec![f64::INFINITY],
+        g_l: vec![],
+        g_u: vec![],
+        x0: vec![-1.0],
+        f: Box::new(move |x| outside(x).map(|()| x[0] - x[0].ln())),
+        grad: Box::new(move |x, g| {
+            outside(x)?;
+            g[0] = 1.0 - 1.0 / x[0];
+            Ok(())
+        }),
+        g: Box::new(|_, _| Ok(())),
+        jac: Box::new(|_, _| Ok(())),
+        hess: Box::new(|x, s, _, h| {
+            h[0] = s / (x[0] * x[0]);
+            Ok(())
+        }),
+        mults: None,
+    };
+    let r = Solver::new(p, quiet()).unwrap().solve();
+    assert_eq!(r.status, SolveStatus::Solved);
+    assert!((r.x[0] - 1.0).abs() < 1e-6, "x = {}", r.x[0]);
+}

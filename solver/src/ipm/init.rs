@@ -50,12 +50,31 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 }
             })
             .collect();
+        // The scaling is that of the user's x₀ (as Ipopt's gradient-based scaling):
+        // where x₀ lies outside its bounds, the pushed point can sit where the
+        // gradients are far larger (HS 16: ‖∇f‖ 52 against 2.7), and a scaling from
+        // there is a different problem's. The pushed point is the fallback where
+        // the functions cannot be evaluated at x₀.
+        let x_user: Vec<f64> = (0..n)
+            .map(|i| {
+                if self.st.fixed[i] {
+                    self.st.x_l[i]
+                } else {
+                    self.x0[i]
+                }
+            })
+            .collect();
         self.nlp.invalidate();
-        if let Err(e) = self.compute_scaling(&x) {
-            self.out
-                .logger
-                .write(1, &format!("evaluation error at the start point: {e}\n"));
-            return Err(SolveStatus::EvaluationError);
+        let scaled_at_user =
+            x_user.iter().all(|v| v.is_finite()) && self.compute_scaling(&x_user).is_ok();
+        self.nlp.invalidate();
+        if !scaled_at_user {
+            if let Err(e) = self.compute_scaling(&x) {
+                self.out
+                    .logger
+                    .write(1, &format!("evaluation error at the start point: {e}\n"));
+                return Err(SolveStatus::EvaluationError);
+            }
         }
         let con_scale = self.nlp.con_scale.clone();
         self.st.finish_bounds(&con_scale, &self.settings);
