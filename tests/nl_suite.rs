@@ -96,9 +96,11 @@ fn step_letters_with_soft_restoration(name: &str, factor: f64) -> (String, bool)
     settings.print_level = 0;
     settings.soft_resto_pderror_reduction_factor = factor;
     // the path on which the line search fails near the solution (the centrality
-    // correctors and static pivoting avoid it)
+    // correctors and static pivoting avoid it; it has the inertia correction's
+    // memory of failed decreases, the default before session 9)
     settings.max_centrality_correctors = 0;
     settings.static_pivot_tolerance = 0.0;
+    settings.perturbation_hold_max = 8;
     let letters = RefCell::new(String::new());
     let mut solver = Solver::new(problem, settings).unwrap();
     solver.set_output(OutputSink::None);
@@ -139,12 +141,14 @@ fn quality_function_oracle_solves_every_visible_problem_in_fewer_iterations_than
     use polyfly::solver::{MuOracle, MuStrategy};
     // the oracle against the monotone update, both without centrality correctors
     // and static pivoting (with static pivoting the oracle's QBORE3D path ends in
-    // restoration_failed after 98 iterations; measured in session 8)
+    // restoration_failed after 98 iterations; measured in session 8), both with
+    // the inertia correction's memory (the default when this was measured)
     let adaptive = |s: &mut polyfly::solver::Settings| {
         s.mu_strategy = MuStrategy::Adaptive;
         s.mu_oracle = MuOracle::QualityFunction;
         s.max_centrality_correctors = 0;
         s.static_pivot_tolerance = 0.0;
+        s.perturbation_hold_max = 8;
     };
     let (ratio, failures) = visible_set_iterations(adaptive);
     println!("quality function: iterations {ratio:.3}× Ipopt's");
@@ -157,6 +161,7 @@ fn quality_function_oracle_solves_every_visible_problem_in_fewer_iterations_than
     let monotone = solve_with(&qbore3d, |s| {
         s.max_centrality_correctors = 0;
         s.static_pivot_tolerance = 0.0;
+        s.perturbation_hold_max = 8;
     })
     .unwrap()
     .0

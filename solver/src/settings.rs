@@ -659,8 +659,13 @@ settings_table! {
     /// next iterations start at `δw_last` without the decrease: for 1 iteration,
     /// then 2, 4, ... up to this many while decreases keep failing in a row (a
     /// successful decrease resets the length). Saves the failed decrease trial
-    /// when the needed δw stays put. 0 gives Ipopt's sequence.
-    perturbation_hold_max: usize = 8, OptionRange::Any, "not in Ipopt (Algorithm IC with a memory of failed decreases)";
+    /// when the needed δw stays put. 0 (the default) gives Ipopt's sequence: with 8
+    /// (the default before session 9) the 65 visible `.nl` problems took 0.936×
+    /// Ipopt's iterations against 0.945× now, but on 82 further HS-type problems
+    /// the changed δw sent HS 111 to a worse local minimum (−47.507 against
+    /// Ipopt's −47.761, which Ipopt's sequence reproduces in Ipopt's 15 iterations)
+    /// and three hanging chains from a flat start to `restoration_failed`.
+    perturbation_hold_max: usize = 0, OptionRange::Any, "not in Ipopt (Algorithm IC with a memory of failed decreases)";
     /// Within a streak of perturbed iterations (see
     /// `perturbed_iters_skip_unperturbed`), the iterations skipped after a failed
     /// δw = 0 probe: 2 after the first, then doubled after each further failed

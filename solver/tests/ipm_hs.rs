@@ -950,14 +950,14 @@ fn iteration_parity() {
 /// The watchdog (Ipopt's default trigger of 10 shortened steps never fires on these
 /// small problems) started after every single shortened step: its provisional steps and
 /// its returns to the stored point must still solve every problem to the graded
-/// tolerance. With the default inertia correction no HS path has a shortened step
-/// the watchdog acts on, so the solve is repeated with Ipopt's trial sequence of
-/// the inertia correction (`perturbation_hold_max` = 0), where some paths have them: the
-/// watchdog must act there, and every problem must be solved in both runs.
+/// tolerance. With the inertia correction's memory (`perturbation_hold_max` = 8) no HS
+/// path has a shortened step the watchdog acts on; with Ipopt's trial sequence (0,
+/// the default) some paths have them: the watchdog must act there, and every
+/// problem must be solved in both runs.
 #[test]
 fn watchdog_started_after_every_shortened_step_still_solves_every_problem() {
     let mut watchdog_steps = 0;
-    for hold in [Settings::default().perturbation_hold_max, 0] {
+    for hold in [8, 0] {
         for case in all_cases() {
             let (name, f_star) = (case.name, case.f_star);
             let mut s = Settings::default();
@@ -1186,7 +1186,10 @@ fn inertia_correction_memory_saves_factorizations() {
         s.unperturbed_probe_gap_max = 2;
         s.max_centrality_correctors = 0;
     });
-    let memory = solve_all(|s| s.max_centrality_correctors = 0);
+    let memory = solve_all(|s| {
+        s.perturbation_hold_max = 8;
+        s.max_centrality_correctors = 0;
+    });
     let (mut it0, mut fa0, mut it1, mut fa1) = (0, 0, 0, 0);
     for (((name, a), (_, b)), case) in ipopt_rule.iter().zip(&memory).zip(all_cases()) {
         check(name, a, case.f_star);
