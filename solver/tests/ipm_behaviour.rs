@@ -896,3 +896,36 @@ fn nlp_scaling_falls_back_to_the_pushed_point_outside_the_domain() {
     assert_eq!(r.status, SolveStatus::Solved);
     assert!((r.x[0] - 1.0).abs() < 1e-6, "x = {}", r.x[0]);
 }
+
+/// The starting point is x₀ pushed into the relaxed bounds, as Ipopt pushes it: with
+/// `bound_relax_factor` 1e-8 the box [0, 0.05] becomes [−1e-8, 0.05 + 1e-8], and
+/// x₀ = 0 moves to −1e-8 + 0.01 · (0.05 + 2e-8) (κ₂ · the relaxed width; κ₁ = 0.01
+/// is larger), not to 0.01 · 0.05.
+#[test]
+fn start_point_is_pushed_into_the_relaxed_bounds() {
+    let mut p = Dense::unconstrained(
+        1,
+        vec![0.0],
+        Box::new(|x| Ok((x[0] - 1.0).powi(2))),
+        Box::new(|x, g| {
+            g[0] = 2.0 * (x[0] - 1.0);
+            Ok(())
+        }),
+        Box::new(|_, s, _, h| {
+            h[0] = 2.0 * s;
+            Ok(())
+        }),
+    );
+    p.x_l = vec![0.0];
+    p.x_u = vec![0.05];
+    let mut s = quiet();
+    s.max_iter = 0;
+    let r = Solver::new(p, s).unwrap().solve();
+    let relax = 1e-8;
+    let expected = -relax + 0.01 * (0.05 + 2.0 * relax);
+    assert!(
+        (r.x[0] - expected).abs() < 1e-15,
+        "x0 = {:e}, expected {expected:e} (the push into the unrelaxed box: 5e-4)",
+        r.x[0]
+    );
+}

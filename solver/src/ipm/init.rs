@@ -40,7 +40,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             (self.settings.bound_push, self.settings.bound_frac)
         };
-        // x₀ pushed into the user's bounds for the scaling evaluation.
+        // x₀ pushed into the user's bounds: where the scaling is evaluated if x₀
+        // itself cannot be.
         let mut x: Vec<f64> = (0..n)
             .map(|i| {
                 if self.st.fixed[i] {
@@ -79,10 +80,12 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let con_scale = self.nlp.con_scale.clone();
         self.st.finish_bounds(&con_scale, &self.settings);
         let st = &self.st;
-        // relaxed bounds: push again (a no-op unless relaxation moved them)
+        // The starting point: x₀ pushed into the relaxed bounds, as Ipopt pushes it
+        // (into the bounds its `bound_relax_factor` moved; pushing into the user's
+        // bounds instead starts 1e-8 away, 2.5e-5 relative on HS 97's small boxes).
         for i in 0..n {
             if !st.fixed[i] {
-                x[i] = push_into_bounds(x[i], st.w_l[i], st.w_u[i], k1, k2);
+                x[i] = push_into_bounds(x_user[i], st.w_l[i], st.w_u[i], k1, k2);
             }
         }
         self.cur.reset_iterate(st);
