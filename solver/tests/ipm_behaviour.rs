@@ -837,10 +837,10 @@ fn hs016() -> Dense {
     }
 }
 
-/// The gradient-based scaling is computed at the user's x₀, as Ipopt's, not at x₀
-/// pushed into the bounds: for HS 16 the two differ 16-fold (‖∇f‖∞ 2406 at
-/// (−2, 1), 151 at (−0.495, 1)), and from the pushed point's scaling the solve ends
-/// at the other local minimum (23.1447, Ipopt 3.11: 0.25).
+/// The gradient-based scaling also covers the user's x₀ (where Ipopt computes it),
+/// not only x₀ pushed into the bounds: for HS 16 the two differ 16-fold (‖∇f‖∞ 2406
+/// at (−2, 1), 151 at (−0.495, 1)), and from the pushed point's scaling alone the
+/// solve ends at the other local minimum (23.1447, Ipopt 3.11: 0.25).
 #[test]
 fn nlp_scaling_is_computed_at_the_users_start_point() {
     let r = Solver::new(hs016(), quiet()).unwrap().solve();

@@ -51,11 +51,13 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 }
             })
             .collect();
-        // The scaling is that of the user's x₀ (as Ipopt's gradient-based scaling):
-        // where x₀ lies outside its bounds, the pushed point can sit where the
-        // gradients are far larger (HS 16: ‖∇f‖ 52 against 2.7), and a scaling from
-        // there is a different problem's. The pushed point is the fallback where
-        // the functions cannot be evaluated at x₀.
+        // The scaling keeps the gradients below `nlp_scaling_max_gradient` both at
+        // the user's x₀ (where Ipopt's gradient-based scaling evaluates them) and at
+        // the pushed point the iteration starts from: each factor is the smaller of
+        // the two. Where x₀ lies outside its bounds the two differ (HS 16 from
+        // (−2, 1): ‖∇f‖∞ 2406 at x₀, 151 at the pushed point; the scaling of the
+        // pushed point alone leads to the other local minimum). Only the pushed
+        // point counts where the functions cannot be evaluated at x₀.
         let x_user: Vec<f64> = (0..n)
             .map(|i| {
                 if self.st.fixed[i] {
@@ -69,13 +71,24 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         let scaled_at_user =
             x_user.iter().all(|v| v.is_finite()) && self.compute_scaling(&x_user).is_ok();
         self.nlp.invalidate();
-        if !scaled_at_user {
-            if let Err(e) = self.compute_scaling(&x) {
-                self.out
-                    .logger
-                    .write(1, &format!("evaluation error at the start point: {e}\n"));
-                return Err(SolveStatus::EvaluationError);
+        if scaled_at_user {
+            // ... and no larger than the pushed point's
+            let (obj_user, con_user) = (self.nlp.obj_scale, self.nlp.con_scale.clone());
+            if self.compute_scaling(&x).is_ok() {
+                self.nlp.obj_scale = self.nlp.obj_scale.min(obj_user);
+                for (c, u) in self.nlp.con_scale.iter_mut().zip(&con_user) {
+                    *c = c.min(*u);
+                }
+            } else {
+                self.nlp.obj_scale = obj_user;
+                self.nlp.con_scale.copy_from_slice(&con_user);
             }
+            self.nlp.invalidate();
+        } else if let Err(e) = self.compute_scaling(&x) {
+            self.out
+                .logger
+                .write(1, &format!("evaluation error at the start point: {e}\n"));
+            return Err(SolveStatus::EvaluationError);
         }
         let con_scale = self.nlp.con_scale.clone();
         self.st.finish_bounds(&con_scale, &self.settings);
