@@ -207,8 +207,15 @@ fn json_lines_carry_the_variant_trial_and_seed() {
     }
     assert_eq!(seen, expected);
     for r in &runs {
-        // The 21 keys of `plan --json`, then variant, trial, seed.
-        assert_eq!(r.as_object().unwrap().len(), 24, "{r}");
+        // The keys of `plan --json`, then variant, trial, seed.
+        assert_eq!(
+            r.as_object().unwrap().len(),
+            common::SUMMARY_KEYS.len() + 3,
+            "{r}"
+        );
+        for key in common::SUMMARY_KEYS {
+            assert!(r.get(key).is_some(), "{key} missing: {r}");
+        }
         assert_eq!(r["scene"], "maze_7");
         assert_eq!(r["status"], "max_iterations");
     }

@@ -19,7 +19,15 @@ os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
 #: same plan, so they are left out of every comparison. Everything else (T, the
 #: iterations, the objective, the clearances, the counts) must be equal.
 WALL_TIME_FIELDS = frozenset(
-    {"solve_time_s", "solver_time_s", "total_time_s", "evaluation_s", "linear_algebra_s"}
+    {
+        "solve_time_s",
+        "solver_time_s",
+        "total_time_s",
+        "guess_time_s",
+        "warm_start_time_s",
+        "evaluation_s",
+        "linear_algebra_s",
+    }
 )
 
 

@@ -65,6 +65,8 @@ SUMMARY_FIELDS: Tuple[str, ...] = (
     "solve_time_s",
     "solver_time_s",
     "total_time_s",
+    "guess_time_s",
+    "warm_start_time_s",
     "safety",
     "safety_rounds",
     "objective",
