@@ -355,6 +355,20 @@ mod tests {
     use super::*;
 
     /// Upper CSC of a dense symmetric matrix (entries with |a| > 0).
+    /// `a x` for a dense matrix given by its rows.
+    fn times(a: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
+        a.iter()
+            .map(|row| row.iter().zip(x).map(|(p, q)| p * q).sum())
+            .collect()
+    }
+
+    /// Every entry of `got` within `tol` of `want`.
+    fn assert_close(got: &[f64], want: &[f64], tol: f64) {
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < tol, "{g} vs {w}");
+        }
+    }
+
     fn upper_csc(a: &[Vec<f64>]) -> (Vec<usize>, Vec<usize>, Vec<f64>) {
         let n = a.len();
         let (mut cp, mut ri, mut v) = (vec![0], Vec::new(), Vec::new());
@@ -385,25 +399,15 @@ mod tests {
         let negatives = f.pivots().iter().filter(|d| **d < 0.0).count();
         assert_eq!(negatives, 1);
         let x_true = [1.0, -2.0, 0.5, 3.0];
-        let mut b: Vec<f64> = a
-            .iter()
-            .map(|row| row.iter().zip(&x_true).map(|(p, q)| p * q).sum())
-            .collect();
+        let mut b = times(&a, &x_true);
         f.solve_in_place(&mut b);
-        for (got, want) in b.iter().zip(&x_true) {
-            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
-        }
+        assert_close(&b, &x_true, 1e-12);
         // a second factorization with other values reuses the analysis
         let v2: Vec<f64> = v.iter().map(|x| 2.0 * x).collect();
         assert!(f.factor(&cp, &ri, &v2));
-        let mut b2: Vec<f64> = a
-            .iter()
-            .map(|row| row.iter().zip(&x_true).map(|(p, q)| 2.0 * p * q).sum())
-            .collect();
+        let mut b2: Vec<f64> = times(&a, &x_true).iter().map(|v| 2.0 * v).collect();
         f.solve_in_place(&mut b2);
-        for (got, want) in b2.iter().zip(&x_true) {
-            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
-        }
+        assert_close(&b2, &x_true, 1e-12);
     }
 
     #[test]
@@ -440,14 +444,9 @@ mod tests {
         assert_eq!(signs, [true, true, false], "pivots {:?}", f.pivots());
         // the factor is of a matrix 2e-8 away: one solve is accurate to about that
         let x_true = [1.0, 2.0, -1.0];
-        let mut b: Vec<f64> = a
-            .iter()
-            .map(|row| row.iter().zip(&x_true).map(|(p, q)| p * q).sum())
-            .collect();
+        let mut b = times(&a, &x_true);
         f.solve_in_place(&mut b);
-        for (got, want) in b.iter().zip(&x_true) {
-            assert!((got - want).abs() < 1e-6, "{got} vs {want}");
-        }
+        assert_close(&b, &x_true, 1e-6);
         // a pivot of the wrong sign that is not a cancellation is kept
         let b_ind = vec![vec![1.0, 0.0], vec![0.0, -1.0]];
         let (cp, ri, v) = upper_csc(&b_ind);
