@@ -72,18 +72,20 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             x_user.iter().all(|v| v.is_finite()) && self.compute_scaling(&x_user).is_ok();
         self.nlp.invalidate();
         if scaled_at_user {
-            // ... and no larger than the pushed point's
-            let (obj_user, con_user) = (self.nlp.obj_scale, self.nlp.con_scale.clone());
-            if self.compute_scaling(&x).is_ok() {
-                self.nlp.obj_scale = self.nlp.obj_scale.min(obj_user);
-                for (c, u) in self.nlp.con_scale.iter_mut().zip(&con_user) {
-                    *c = c.min(*u);
+            // ... and no larger than the pushed point's (where the push moved x₀)
+            if x != x_user {
+                let (obj_user, con_user) = (self.nlp.obj_scale, self.nlp.con_scale.clone());
+                if self.compute_scaling(&x).is_ok() {
+                    self.nlp.obj_scale = self.nlp.obj_scale.min(obj_user);
+                    for (c, u) in self.nlp.con_scale.iter_mut().zip(&con_user) {
+                        *c = c.min(*u);
+                    }
+                } else {
+                    self.nlp.obj_scale = obj_user;
+                    self.nlp.con_scale.copy_from_slice(&con_user);
                 }
-            } else {
-                self.nlp.obj_scale = obj_user;
-                self.nlp.con_scale.copy_from_slice(&con_user);
+                self.nlp.invalidate();
             }
-            self.nlp.invalidate();
         } else if let Err(e) = self.compute_scaling(&x) {
             self.out
                 .logger
