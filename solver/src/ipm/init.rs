@@ -40,17 +40,6 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         } else {
             (self.settings.bound_push, self.settings.bound_frac)
         };
-        // x₀ pushed into the user's bounds: where the scaling is evaluated if x₀
-        // itself cannot be.
-        let mut x: Vec<f64> = (0..n)
-            .map(|i| {
-                if self.st.fixed[i] {
-                    self.st.x_l[i]
-                } else {
-                    push_into_bounds(self.x0[i], self.st.x_l[i], self.st.x_u[i], k1, k2)
-                }
-            })
-            .collect();
         // The scaling keeps the gradients below `nlp_scaling_max_gradient` both at
         // the user's x₀ (where Ipopt's gradient-based scaling evaluates them) and at
         // the pushed point the iteration starts from: each factor is the smaller of
@@ -64,6 +53,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                     self.st.x_l[i]
                 } else {
                     self.x0[i]
+                }
+            })
+            .collect();
+        // x₀ pushed into the user's bounds (fixed variables stay at theirs)
+        let mut x: Vec<f64> = (0..n)
+            .map(|i| {
+                let (l, u) = (self.st.x_l[i], self.st.x_u[i]);
+                if self.st.fixed[i] {
+                    l
+                } else {
+                    push_into_bounds(x_user[i], l, u, k1, k2)
                 }
             })
             .collect();

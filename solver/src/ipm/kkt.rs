@@ -113,9 +113,6 @@ pub(crate) struct Kkt {
     pub n_solves: usize,
     /// Iterative-refinement steps of those solves (one back-substitution each).
     pub n_refinement_steps: usize,
-    /// Solves whose factorization had statically replaced pivots and whose
-    /// refinement did not contract (the matrix was then refactored as singular).
-    pub n_static_pivot_rejects: usize,
     /// Whether the last factorization is usable.
     pub factored: bool,
     /// Residual ratio of the last solve after iterative refinement.
@@ -232,7 +229,6 @@ impl Kkt {
             n_factorizations: 0,
             n_solves: 0,
             n_refinement_steps: 0,
-            n_static_pivot_rejects: 0,
             factored: false,
             residual_ratio: 0.0,
             curvature_accepted: false,
@@ -739,13 +735,12 @@ impl Kkt {
             )?;
             self.n_solves += 1;
             self.n_refinement_steps += outcome.steps;
-            let b_inf = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if perturbed
-                && !(outcome.converged
-                    && outcome.residual_inf <= self.refine_settings.residual_ratio_max * b_inf)
-            {
-                self.n_static_pivot_rejects += 1;
-                return Ok(f64::INFINITY);
+            if perturbed {
+                let b_inf = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let small = outcome.residual_inf <= self.refine_settings.residual_ratio_max * b_inf;
+                if !(outcome.converged && small) {
+                    return Ok(f64::INFINITY);
+                }
             }
             Ok(outcome.residual_ratio)
         })();

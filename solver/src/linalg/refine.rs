@@ -44,10 +44,6 @@ pub struct RefineOutcome {
     pub residual_ratio: f64,
     /// Whether `residual_ratio <= residual_ratio_max`.
     pub converged: bool,
-    /// The residual ratio of the initial solution, before any correction.
-    pub initial_residual_ratio: f64,
-    /// `‖b − K x‖∞` of the initial solution.
-    pub initial_residual_inf: f64,
 }
 
 /// Reusable buffers of [`refine`] (resized on demand, so one value serves any size).
@@ -140,8 +136,6 @@ where
     if !ratio.is_finite() {
         return Err(LinSolveError::NonFinite);
     }
-    let initial_residual_ratio = ratio;
-    let initial_residual_inf = residual_inf;
     let mut steps = 0;
     for attempt in 0..settings.max_steps {
         if ratio <= settings.residual_ratio_max && attempt >= settings.min_steps {
@@ -173,8 +167,6 @@ where
         residual_inf,
         residual_ratio: ratio,
         converged: ratio <= settings.residual_ratio_max,
-        initial_residual_ratio,
-        initial_residual_inf,
     })
 }
 
