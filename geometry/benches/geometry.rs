@@ -1,4 +1,5 @@
-//! Benchmarks: exact box–box distance (target ≤ 100 µs), the OBCA block value +
+//! Benchmarks: exact box–box distance (target ≤ 100 µs; closed form, Clarabel SOCP,
+//! certified GJK), the OBCA block value +
 //! Jacobian + Hessian (target ≤ 2 µs), the dual SOCP, the SAT.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -25,6 +26,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| box_distance(black_box(&a), black_box(&far)).unwrap())
     });
     c.bench_function("box_box_distance_clarabel_socp", |b| {
+        let (pa, pf) = (a.to_polytope(), far.to_polytope());
+        b.iter(|| polyfly_geometry::polytope_distance_socp(black_box(&pa), black_box(&pf)).unwrap())
+    });
+    c.bench_function("polytope_distance_certified_gjk", |b| {
         let (pa, pf) = (a.to_polytope(), far.to_polytope());
         b.iter(|| polyfly_geometry::polytope_distance(black_box(&pa), black_box(&pf)).unwrap())
     });

@@ -1,6 +1,13 @@
-//! Exact distances between convex polytopes (Clarabel SOCP), signed distance
-//! (penetration depth when they overlap), and the separating-axis test for
-//! two boxes.
+//! Exact distances between convex polytopes, signed distance (penetration depth
+//! when they overlap), and the separating-axis test for two boxes.
+//!
+//! The distance of two separated polytopes comes from GJK on their vertex sets
+//! (parry3d-f64), accepted only with a certificate: for the unit direction `n`
+//! between the two closest points found, the gap of the supports along `n` is a
+//! lower bound of the distance and the length of the segment an upper bound, and
+//! the two must agree to [`GJK_CERTIFICATE_TOLERANCE`]. Everything else (contact,
+//! overlap, a certificate that fails, non-finite input) goes to the Clarabel SOCP
+//! [`polytope_distance_socp`], about 60 times slower.
 
 use crate::boxes::{OrientedBox, BOX_EDGES};
 use crate::convex::{is_solved, Cone, ConicProgram};
@@ -37,9 +44,80 @@ pub struct SignedDistance {
     pub point_b: [f64; 3],
 }
 
-/// The exact distance between `A` and `B` with closest points, from the SOCP
-/// `min τ  s.t.  A z_a ≤ b_A, B z_b ≤ b_B, ‖z_a − z_b‖₂ ≤ τ` (Clarabel).
+/// The largest gap (m) between the upper bound (the closest points' distance) and
+/// the lower bound (the support gap along their direction) for which a GJK
+/// distance is accepted; Clarabel's own distances are accurate to about 1e-8 m.
+pub const GJK_CERTIFICATE_TOLERANCE: f64 = 1e-10;
+
+/// The exact distance between `A` and `B` with closest points: GJK with its
+/// certificate when the sets are apart by more than [`CONTACT_TOLERANCE`],
+/// otherwise (or when the certificate fails) [`polytope_distance_socp`].
 pub fn polytope_distance(a: &Polytope, b: &Polytope) -> Result<DistanceResult, GeometryError> {
+    match gjk_distance(a, b) {
+        Some(d) => Ok(d),
+        None => polytope_distance_socp(a, b),
+    }
+}
+
+/// A polytope's vertex set as parry's support map.
+struct VertexSet<'a>(&'a [[f64; 3]]);
+
+impl parry3d_f64::shape::SupportMap for VertexSet<'_> {
+    fn local_support_point(&self, dir: parry3d_f64::math::Vector) -> parry3d_f64::math::Vector {
+        let mut best = self.0[0];
+        let mut best_s = f64::NEG_INFINITY;
+        for v in self.0 {
+            let s = v[0] * dir.x + v[1] * dir.y + v[2] * dir.z;
+            if s > best_s {
+                best_s = s;
+                best = *v;
+            }
+        }
+        parry3d_f64::math::Vector::new(best[0], best[1], best[2])
+    }
+}
+
+/// The certified GJK distance of two separated polytopes (`None`: touching,
+/// overlapping, non-finite, or not certified; the caller solves the SOCP).
+fn gjk_distance(a: &Polytope, b: &Polytope) -> Option<DistanceResult> {
+    use parry3d_f64::query::closest_points::closest_points_support_map_support_map;
+    use parry3d_f64::query::ClosestPoints;
+    let (va, vb) = (a.vertices(), b.vertices());
+    let finite = |v: &[[f64; 3]]| v.iter().flatten().all(|x| x.is_finite());
+    if va.is_empty() || vb.is_empty() || !finite(va) || !finite(vb) {
+        return None;
+    }
+    let ClosestPoints::WithinMargin(p, q) = closest_points_support_map_support_map(
+        &parry3d_f64::math::Pose::IDENTITY,
+        &VertexSet(va),
+        &VertexSet(vb),
+        f64::MAX,
+    ) else {
+        return None;
+    };
+    let (point_a, point_b) = ([p.x, p.y, p.z], [q.x, q.y, q.z]);
+    let d = vec3::sub(&point_a, &point_b);
+    let upper = vec3::norm(&d);
+    if !(upper > CONTACT_TOLERANCE && upper.is_finite()) {
+        return None;
+    }
+    // gap along n = d/‖d‖: min over A minus max over B, a lower bound of the distance
+    let n = vec3::scale(&d, 1.0 / upper);
+    let lower = -a.support(&vec3::neg(&n)).0 - b.support(&n).0;
+    if upper - lower > GJK_CERTIFICATE_TOLERANCE {
+        return None;
+    }
+    Some(DistanceResult {
+        distance: upper,
+        point_a,
+        point_b,
+    })
+}
+
+/// The exact distance between `A` and `B` with closest points, from the SOCP
+/// `min τ  s.t.  A z_a ≤ b_A, B z_b ≤ b_B, ‖z_a − z_b‖₂ ≤ τ` (Clarabel): the
+/// reference and fallback of [`polytope_distance`].
+pub fn polytope_distance_socp(a: &Polytope, b: &Polytope) -> Result<DistanceResult, GeometryError> {
     let (ma, mb) = (a.num_faces(), b.num_faces());
     let mut prog = ConicProgram {
         n: 7,

@@ -9,8 +9,10 @@
 //!   H-representations under a pose ([`box_h_rep_posed`], faces in the order
 //!   +z, −z, +x, −x, +y, −y);
 //! - exact distances with witness points and signed distances (penetration
-//!   depth) between polytopes, with Clarabel as the convex sub-solver
-//!   ([`polytope_distance`], [`polytope_signed_distance`]), and the
+//!   depth) between polytopes ([`polytope_distance`],
+//!   [`polytope_signed_distance`]): certified GJK (parry3d-f64) for separated
+//!   sets, Clarabel as the convex sub-solver for contact and as the fallback
+//!   ([`polytope_distance_socp`]), and the
 //!   separating-axis test for two boxes ([`box_box_sat`]);
 //! - the OBCA dual collision rows ([`obca`]): generic over
 //!   [`polyfly_ad::Scalar`], a fast closed-form value + Jacobian +
@@ -49,7 +51,7 @@ pub mod vec3;
 pub use boxes::{box_h_rep_posed, box_offsets, OrientedBox, BOX_FACE_NORMALS};
 pub use distance::{
     box_box_sat, box_distance, box_signed_distance, max_separation, polytope_distance,
-    polytope_signed_distance, DistanceResult, SatResult, SignedDistance,
+    polytope_distance_socp, polytope_signed_distance, DistanceResult, SatResult, SignedDistance,
 };
 pub use error::GeometryError;
 pub use obca::{

@@ -7,7 +7,7 @@ use polyfly_geometry::obca::{
 };
 use polyfly_geometry::{
     body_box, box_box_sat, box_distance, box_signed_distance, polytope_distance,
-    polytope_signed_distance, OrientedBox, Polytope, RigidTransform,
+    polytope_distance_socp, polytope_signed_distance, OrientedBox, Polytope, RigidTransform,
 };
 use proptest::prelude::*;
 
@@ -87,6 +87,22 @@ proptest! {
         } else if sat.separation < -1e-6 {
             prop_assert!(d.distance < 1e-6, "overlapping (SAT {}) but distance {}", sat.separation, d.distance);
         }
+    }
+
+    /// The certified GJK path of `polytope_distance` against the closed-form box
+    /// distance (feature pairs) to 2e-10 m, tighter than the Clarabel SOCP's own
+    /// accuracy, which still agrees to 1e-7 m; witness points in their sets.
+    #[test]
+    fn gjk_distance_matches_the_closed_form_and_the_socp(a in arb_box(1.5), b in arb_box(1.5)) {
+        prop_assume!(box_box_sat(&a, &b).separation > 1e-6);
+        let closed = box_distance(&a, &b).unwrap();
+        let (pa, pb) = (a.to_polytope(), b.to_polytope());
+        let gjk = polytope_distance(&pa, &pb).unwrap();
+        prop_assert!((gjk.distance - closed.distance).abs() < 2e-10, "GJK {} vs closed form {}", gjk.distance, closed.distance);
+        prop_assert!(a.contains(&gjk.point_a, 1e-9) && b.contains(&gjk.point_b, 1e-9));
+        prop_assert!((dist3(&gjk.point_a, &gjk.point_b) - gjk.distance).abs() < 1e-12);
+        let socp = polytope_distance_socp(&pa, &pb).unwrap();
+        prop_assert!((socp.distance - gjk.distance).abs() < 1e-7, "SOCP {} vs GJK {}", socp.distance, gjk.distance);
     }
 
     /// Signed distance is negative exactly when the SAT says the boxes overlap;
