@@ -17,7 +17,8 @@
 //! - the OBCA dual collision rows ([`obca`]): generic over
 //!   [`polyfly_ad::Scalar`], a fast closed-form value + Jacobian +
 //!   Hessian block ([`ObcaPair`] with a [`PoseJet`]), and the dual SOCP giving
-//!   the best multipliers for a fixed pose ([`obca_dual_multipliers`]).
+//!   the best multipliers for a fixed pose ([`obca_dual_multipliers`]: from the
+//!   exact closest points, or the dual SOCP).
 //!
 //! Units: metres; frames: right-handed, world z up. Rotations map body to world
 //! coordinates; matrices are row-major `[[S; 3]; 3]` ([`vec3`]).
@@ -55,7 +56,8 @@ pub use distance::{
 };
 pub use error::GeometryError;
 pub use obca::{
-    box_obca_duals, obca_dual_multipliers, obca_infeasibility, obca_rows, ObcaDuals, OBCA_ROWS,
+    box_obca_duals, closest_point_duals, obca_dual_multipliers, obca_dual_multipliers_socp,
+    obca_infeasibility, obca_rows, ObcaDuals, OBCA_ROWS,
 };
 pub use obca_block::{box_axis_faces, BlockVar, BoxObcaBlock, PoseJet};
 pub use polytope::Polytope;

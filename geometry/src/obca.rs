@@ -126,14 +126,164 @@ pub struct ObcaDuals {
     pub equality_residual: f64,
 }
 
-/// Solves the dual SOCP for a fixed pose (Clarabel):
+/// The best OBCA multipliers for a fixed pose: the argmax of the dual problem
 ///
-/// `max_{λ_O, λ_B ≥ 0}  (A_O t − b_O)·λ_O − b_B·λ_B  s.t.  A_Bᵀλ_B + Rᵀ A_Oᵀλ_O = 0, ‖A_Oᵀλ_O‖₂ ≤ 1`.
+/// `max_{λ_O, λ_B ≥ 0}  (A_O t − b_O)·λ_O − b_B·λ_B  s.t.  A_Bᵀλ_B + Rᵀ A_Oᵀλ_O = 0, ‖A_Oᵀλ_O‖₂ ≤ 1`,
 ///
-/// Its optimum is `max(dist, 0)`; the returned multipliers are cleaned to be
-/// exactly non-negative with `‖A_Oᵀλ_O‖ ≤ 1` (the equality residual is
-/// reported). The planner's warm start uses them.
+/// whose optimum is `max(dist, 0)`. For separated sets they come from the
+/// exact closest points ([`closest_point_duals`], a few µs); otherwise, or if
+/// those multipliers do not attain the distance, from the dual SOCP
+/// ([`obca_dual_multipliers_socp`]). The planner's warm start uses them.
 pub fn obca_dual_multipliers(
+    body: &Polytope,
+    obstacle: &Polytope,
+    pose: &RigidTransform,
+) -> Result<ObcaDuals, GeometryError> {
+    match closest_point_duals(body, obstacle, pose) {
+        Some(duals) => Ok(duals),
+        None => obca_dual_multipliers_socp(body, obstacle, pose),
+    }
+}
+
+/// A face counts as active at a closest point when the point is within this
+/// (m) of its plane.
+const ACTIVE_FACE_TOLERANCE: f64 = 1e-9;
+
+/// Largest residual `‖Σ λ_i a_i − n‖` (unit vectors) of a face split that is
+/// accepted.
+const SPLIT_TOLERANCE: f64 = 1e-9;
+
+/// The OBCA multipliers of two **separated** polytopes from their exact closest
+/// points `z_B ∈ B(R, t)`, `z_O ∈ O` (KKT conditions of the distance problem):
+/// with the unit `n = (z_B − z_O)/dist`, `λ_O ≥ 0` splits `n` over the obstacle
+/// faces active at `z_O` (`A_Oᵀλ_O = n`, so `‖A_Oᵀλ_O‖ = 1`) and `λ_B ≥ 0`
+/// splits `−Rᵀn` over the body faces active at `z_B` (the equality rows hold);
+/// complementarity makes the bound `D` equal the distance. Each split uses at most
+/// three faces (Carathéodory). `None` when the sets touch or overlap, no split is
+/// found, or `D` misses the distance by more than 1e-8 m (the caller solves the
+/// SOCP then).
+pub fn closest_point_duals(
+    body: &Polytope,
+    obstacle: &Polytope,
+    pose: &RigidTransform,
+) -> Option<ObcaDuals> {
+    let dist = polytope_distance(&body.transformed(pose), obstacle).ok()?;
+    if !(dist.distance > crate::distance::CONTACT_TOLERANCE) {
+        return None;
+    }
+    let n = vec3::scale(
+        &vec3::sub(&dist.point_a, &dist.point_b),
+        1.0 / dist.distance,
+    );
+    let lo = split_over_active_faces(obstacle, &dist.point_b, &n)?;
+    let r = pose.rotation();
+    let z_body = vec3::mat_t_vec(r, &vec3::sub(&dist.point_a, pose.translation()));
+    let lb = split_over_active_faces(body, &z_body, &vec3::neg(&vec3::mat_t_vec(r, &n)))?;
+    let rows = obca_rows(body, obstacle, &pose.to_pose(), &lo, &lb).ok()?;
+    let equality_residual = rows[1].abs().max(rows[2].abs()).max(rows[3].abs());
+    let bound = rows[ROW_DISTANCE];
+    if !((bound - dist.distance).abs() <= 1e-8
+        && equality_residual <= 1e-8
+        && rows[ROW_NORM] <= 1.0 + 1e-12)
+    {
+        return None;
+    }
+    Some(ObcaDuals {
+        lambda_obstacle: lo,
+        lambda_body: lb,
+        bound,
+        equality_residual,
+    })
+}
+
+/// `λ ≥ 0` over the faces of `p` active at `z` with `Σ λ_i a_i = n`: the first
+/// subset of one, two or three active faces whose least-squares split is
+/// non-negative and exact to [`SPLIT_TOLERANCE`].
+fn split_over_active_faces(p: &Polytope, z: &[f64; 3], n: &[f64; 3]) -> Option<Vec<f64>> {
+    let active: Vec<usize> = p
+        .normals()
+        .iter()
+        .zip(p.offsets())
+        .enumerate()
+        .filter(|(_, (a, b))| (vec3::dot(a, z) - **b).abs() <= ACTIVE_FACE_TOLERANCE)
+        .map(|(i, _)| i)
+        .collect();
+    let k = active.len();
+    let mut subsets: Vec<Vec<usize>> = Vec::new();
+    for i in 0..k {
+        subsets.push(vec![active[i]]);
+    }
+    for i in 0..k {
+        for j in i + 1..k {
+            subsets.push(vec![active[i], active[j]]);
+        }
+    }
+    for i in 0..k {
+        for j in i + 1..k {
+            for l in j + 1..k {
+                subsets.push(vec![active[i], active[j], active[l]]);
+            }
+        }
+    }
+    for subset in subsets {
+        let cols: Vec<[f64; 3]> = subset.iter().map(|&i| p.normals()[i]).collect();
+        let Some(weights) = least_squares_split(&cols, n) else {
+            continue;
+        };
+        if weights.iter().any(|&w| w < -SPLIT_TOLERANCE) {
+            continue;
+        }
+        let mut lambda = vec![0.0; p.num_faces()];
+        let mut sum = [0.0; 3];
+        for (&i, &w) in subset.iter().zip(&weights) {
+            lambda[i] = w.max(0.0);
+            sum = vec3::add(&sum, &vec3::scale(&p.normals()[i], lambda[i]));
+        }
+        if vec3::norm(&vec3::sub(&sum, n)) <= SPLIT_TOLERANCE {
+            return Some(lambda);
+        }
+    }
+    None
+}
+
+/// The least-squares weights `w` of `Σ w_j c_j ≈ n` for one to three columns,
+/// from the normal equations (`None` when the columns are nearly dependent).
+fn least_squares_split(cols: &[[f64; 3]], n: &[f64; 3]) -> Option<Vec<f64>> {
+    let k = cols.len();
+    let mut g = [[0.0; 4]; 3];
+    for i in 0..k {
+        for j in 0..k {
+            g[i][j] = vec3::dot(&cols[i], &cols[j]);
+        }
+        g[i][3] = vec3::dot(&cols[i], n);
+    }
+    // Gaussian elimination with partial pivoting on the k × k Gram matrix.
+    for c in 0..k {
+        let piv = (c..k).max_by(|&a, &b| g[a][c].abs().total_cmp(&g[b][c].abs()))?;
+        if g[piv][c].abs() < 1e-10 {
+            return None;
+        }
+        g.swap(c, piv);
+        for r in c + 1..k {
+            let f = g[r][c] / g[c][c];
+            for q in c..4 {
+                g[r][q] -= f * g[c][q];
+            }
+        }
+    }
+    let mut w = vec![0.0; k];
+    for c in (0..k).rev() {
+        let s: f64 = (c + 1..k).map(|q| g[c][q] * w[q]).sum();
+        w[c] = (g[c][3] - s) / g[c][c];
+    }
+    w.iter().all(|v| v.is_finite()).then_some(w)
+}
+
+/// Solves the dual problem of [`obca_dual_multipliers`] as an SOCP (Clarabel):
+/// the reference, and the fallback for touching or overlapping sets. The
+/// returned multipliers are cleaned to be exactly non-negative with
+/// `‖A_Oᵀλ_O‖ ≤ 1` (the equality residual is reported).
+pub fn obca_dual_multipliers_socp(
     body: &Polytope,
     obstacle: &Polytope,
     pose: &RigidTransform,

@@ -3,7 +3,8 @@
 
 use polyfly_geometry::distance::CONTACT_TOLERANCE;
 use polyfly_geometry::obca::{
-    box_obca_duals, obca_dual_multipliers, obca_infeasibility, obca_rows, ROW_DISTANCE,
+    box_obca_duals, closest_point_duals, obca_dual_multipliers, obca_dual_multipliers_socp,
+    obca_infeasibility, obca_rows, ROW_DISTANCE,
 };
 use polyfly_geometry::{
     body_box, box_box_sat, box_distance, box_signed_distance, polytope_distance,
@@ -199,6 +200,58 @@ proptest! {
         } else {
             prop_assert_eq!(fast.bound, 0.0);
         }
+    }
+}
+
+/// The octahedron `|x| + |y| + |z| ≤ r` around `c` (four faces meet at each vertex).
+fn octahedron(c: [f64; 3], r: f64) -> Polytope {
+    let mut rows = Vec::new();
+    let mut offsets = Vec::new();
+    for sx in [-1.0, 1.0] {
+        for sy in [-1.0, 1.0] {
+            for sz in [-1.0f64, 1.0] {
+                rows.push([sx, sy, sz]);
+                offsets.push(r + sx * c[0] + sy * c[1] + sz * c[2]);
+            }
+        }
+    }
+    Polytope::new(&rows, &offsets).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The multipliers from the closest points (the fast path of
+    /// `obca_dual_multipliers`): taken for every separated pair, feasible to
+    /// 1e-12, and optimal — their bound equals the exact distance and the SOCP's
+    /// optimum; against a box and against an octahedron (whose vertices have
+    /// four active faces, more than a split needs).
+    #[test]
+    fn closest_point_duals_are_feasible_and_attain_the_distance(
+        body_h in prop::array::uniform3(0.05f64..0.5),
+        pose_c in prop::array::uniform3(-1.5f64..1.5),
+        pose_rpy in prop::array::uniform3(-3.2f64..3.2),
+        obs in arb_box(1.5),
+        octa_c in prop::array::uniform3(-1.0f64..1.0),
+        octa_r in 0.2f64..1.0,
+        use_octahedron in any::<bool>(),
+    ) {
+        let body = body_box(body_h).unwrap();
+        let pose = RigidTransform::from_rpy(pose_rpy, pose_c).unwrap();
+        let obstacle = if use_octahedron { octahedron(octa_c, octa_r) } else { obs.to_polytope() };
+        let posed = body.transformed(&pose);
+        let socp_distance = polytope_distance_socp(&posed, &obstacle).unwrap().distance;
+        prop_assume!(socp_distance > 1e-4);
+        let fast = closest_point_duals(&body, &obstacle, &pose);
+        prop_assert!(fast.is_some(), "no split found at distance {socp_distance}");
+        let fast = fast.unwrap();
+        prop_assert!(fast.lambda_obstacle.iter().chain(&fast.lambda_body).all(|&l| l >= 0.0));
+        prop_assert!(obca_infeasibility(&body, &obstacle, &pose, &fast.lambda_obstacle, &fast.lambda_body).unwrap() <= 1e-12);
+        let exact = polytope_distance(&posed, &obstacle).unwrap().distance;
+        prop_assert!((fast.bound - exact).abs() <= 1e-9, "bound {} vs distance {exact}", fast.bound);
+        let socp = obca_dual_multipliers_socp(&body, &obstacle, &pose).unwrap();
+        prop_assert!((socp.bound - fast.bound).abs() <= 1e-6, "SOCP bound {} vs {}", socp.bound, fast.bound);
+        prop_assert_eq!(obca_dual_multipliers(&body, &obstacle, &pose).unwrap(), fast);
     }
 }
 

@@ -1,5 +1,8 @@
 //! The dual warm start: OBCA multipliers of every (knot, obstacle, part) at the
-//! poses of the initial guess, from the geometry crate's SOCP (Clarabel).
+//! poses of the initial guess, from the geometry crate's
+//! [`obca_dual_multipliers`]: from the exact closest points where the guess pose
+//! is apart from the obstacle (a few µs each), from the dual SOCP (Clarabel)
+//! where it touches or overlaps.
 //!
 //! For a fixed pose, `max (A_O t − b_O)·λ_O − b_B·λ_B` over `λ ≥ 0`,
 //! `A_Bᵀλ_B + Rᵀ A_Oᵀλ_O = 0`, `‖A_Oᵀλ_O‖ ≤ 1` has the exact distance as its
@@ -19,29 +22,29 @@ use crate::nlp::{CollisionBlock, PlanningNlp};
 /// Added to every multiplier so that it starts strictly inside `λ ≥ 0`.
 pub const MULTIPLIER_FLOOR: f64 = 1e-4;
 
-/// Factor on the SOCP's argmax so that `‖A_Oᵀλ_O‖ < 1` strictly.
+/// Factor on the dual argmax so that `‖A_Oᵀλ_O‖ < 1` strictly.
 pub const NORM_SHRINK: f64 = 0.99;
 
-/// `(λ_O, λ_B, dual bound)` of one block from the SOCP.
+/// `(λ_O, λ_B, dual bound)` of one block from its dual problem.
 type BlockDuals = (Vec<f64>, Vec<f64>, f64);
 
 /// What the warm start did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WarmStartReport {
-    /// Collision blocks of the NLP (one SOCP each).
+    /// Collision blocks of the NLP (one dual problem each).
     pub blocks: usize,
-    /// SOCPs that failed (their multipliers stay 0).
+    /// Dual problems that failed (their multipliers stay 0).
     pub failed: usize,
     /// Blocks where the guess pose is closer than the margin (starting point
     /// infeasible for that distance row).
     pub below_margin: usize,
-    /// Smallest exact distance (the SOCP optimum) over all blocks at the guess, m.
+    /// Smallest exact distance (the dual optimum) over all blocks at the guess, m.
     pub min_distance: f64,
     /// Wall time, s.
     pub time_s: f64,
 }
 
-/// Fills the OBCA multipliers of `x0` (in the NLP's layout) from the SOCP at the
+/// Fills the OBCA multipliers of `x0` (in the NLP's layout) from the dual problem at the
 /// poses that `x0`'s positions and accelerations imply.
 pub fn dual_warm_start(nlp: &PlanningNlp, x0: &mut [f64]) -> WarmStartReport {
     dual_warm_start_where(nlp, x0, |_| true)
