@@ -6,7 +6,7 @@
 //! the exact polynomial `p + vτ + aτ²/2 + uτ³/6`, `a + uτ`. Each step is sampled
 //! at `S` sub-steps; a cheap lower bound of the distance (gaps along the face
 //! normals of both bodies) prunes the samples, the exact signed distance of the
-//! geometry crate (Clarabel SOCP, penetration depth when overlapping) is taken at
+//! geometry crate (certified GJK, or Clarabel for contact; penetration depth when overlapping) is taken at
 //! the others in order of their bound, and a golden-section search refines the
 //! smallest one. That gives the sampled minimum, an upper bound of the true one.
 //!

@@ -34,7 +34,7 @@ pub struct PlanOptions {
     /// Overrides the velocity initialisation of the guess (`--no-velocity-init` = `Zero`).
     pub velocity_init: Option<VelocityInit>,
     /// OBCA multipliers start at 0 as in the authors' code (`--cold-duals`) instead of
-    /// the Clarabel warm start.
+    /// the dual warm start (best multipliers at the guess).
     pub cold_duals: bool,
     /// Form of the `dt` change bound (default: the authors' squared form).
     pub dt_change_form: DtChangeForm,
@@ -129,7 +129,7 @@ impl PlanOptions {
         s.acceptable_tol = 1e-4;
         s.acceptable_constr_viol_tol = 1e-8;
         s.acceptable_compl_inf_tol = 1e-6;
-        // With the Clarabel duals the start is near-central already: a smaller first
+        // With the warm-started duals the start is near-central already: a smaller first
         // barrier parameter (measured on the 12 bundled scenes: 0.05 keeps all Table I
         // times within 2 %, 0.1 lands maze_2 in a 5.02 s local optimum, 0.01 maze_6 at
         // 5.42 s). The cold start keeps Ipopt's (and the authors') 0.1.

@@ -259,7 +259,7 @@ struct GuessArgs {
     /// Velocity initialisation of the guess (overrides planner.guess.velocity_init).
     #[arg(long, value_enum, value_name = "RULE")]
     velocity_init: Option<VelocityInitArg>,
-    /// Start the OBCA multipliers at 0, as the authors' code (no Clarabel warm start).
+    /// Start the OBCA multipliers at 0, as the authors' code (no dual warm start).
     #[arg(long)]
     cold_duals: bool,
     /// Where the margin must hold (overrides planner.safety; default: the scene's,

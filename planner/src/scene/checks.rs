@@ -1,6 +1,6 @@
 //! Geometric validation of a scene with `polyfly-geometry`: every obstacle a bounded
 //! polytope with an interior, and the robot at rest (cable vertical) at the start and
-//! at the goal at least `margin` from every obstacle (exact distance, Clarabel SOCP);
+//! at the goal at least `margin` from every obstacle (exact distance, geometry crate);
 //! and the size limits of [`super::size`] (knots, collision blocks, A* grid).
 
 use polyfly_geometry::{polytope_distance, GeometryError, OrientedBox, Polytope};
