@@ -175,17 +175,24 @@ pub fn closest_point_duals(
         &vec3::sub(&dist.point_a, &dist.point_b),
         1.0 / dist.distance,
     );
-    let lo = split_over_active_faces(obstacle, &dist.point_b, &n)?;
+    let mut lo = split_over_active_faces(obstacle, &dist.point_b, &n)?;
     let r = pose.rotation();
     let z_body = vec3::mat_t_vec(r, &vec3::sub(&dist.point_a, pose.translation()));
-    let lb = split_over_active_faces(body, &z_body, &vec3::neg(&vec3::mat_t_vec(r, &n)))?;
+    let mut lb = split_over_active_faces(body, &z_body, &vec3::neg(&vec3::mat_t_vec(r, &n)))?;
+    // ‖A_Oᵀλ_O‖ is 1 up to the split's round-off: scaled to ≤ 1 exactly, as in the SOCP path
+    let w = obstacle
+        .normals()
+        .iter()
+        .zip(&lo)
+        .fold([0.0; 3], |w, (a, &l)| vec3::add(&w, &vec3::scale(a, l)));
+    let norm = vec3::norm(&w);
+    if norm > 1.0 {
+        lo.iter_mut().chain(lb.iter_mut()).for_each(|l| *l /= norm);
+    }
     let rows = obca_rows(body, obstacle, &pose.to_pose(), &lo, &lb).ok()?;
     let equality_residual = rows[1].abs().max(rows[2].abs()).max(rows[3].abs());
     let bound = rows[ROW_DISTANCE];
-    if !((bound - dist.distance).abs() <= 1e-8
-        && equality_residual <= 1e-8
-        && rows[ROW_NORM] <= 1.0 + 1e-12)
-    {
+    if !((bound - dist.distance).abs() <= 1e-8 && equality_residual <= 1e-8) {
         return None;
     }
     Some(ObcaDuals {

@@ -260,15 +260,7 @@ proptest! {
 #[test]
 fn general_polytopes_distance_and_penetration() {
     // Octahedron |x|+|y|+|z| ≤ 1 and a tetrahedron.
-    let mut a_rows = Vec::new();
-    for sx in [-1.0, 1.0] {
-        for sy in [-1.0, 1.0] {
-            for sz in [-1.0, 1.0] {
-                a_rows.push([sx, sy, sz]);
-            }
-        }
-    }
-    let octa = Polytope::new(&a_rows, &[1.0; 8]).unwrap();
+    let octa = octahedron([0.0; 3], 1.0);
     assert_eq!(octa.vertices().len(), 6);
     assert_eq!(octa.edges().len(), 12);
     let tet = Polytope::new(
