@@ -160,8 +160,11 @@ const SPLIT_TOLERANCE: f64 = 1e-9;
 /// splits `−Rᵀn` over the body faces active at `z_B` (the equality rows hold);
 /// complementarity makes the bound `D` equal the distance. Each split uses at most
 /// three faces (Carathéodory). `None` when the sets touch or overlap, no split is
-/// found, or `D` misses the distance by more than 1e-8 m (the caller solves the
-/// SOCP then).
+/// found, `D` misses the distance by more than 1e-8 m, or `‖A_Oᵀλ_O‖²` exceeds 1
+/// by more than 1e-12 (the caller solves the SOCP then). Scaling such a split down
+/// to norm 1 instead was measured and not kept: on the planner's 72 solves it left
+/// maze_2 from seed 1 at `max_iter` (the end game stalls at a constraint violation of
+/// 4.2e-8 against the planner's 1e-8), where this rule solves all 72.
 pub fn closest_point_duals(
     body: &Polytope,
     obstacle: &Polytope,
@@ -175,24 +178,17 @@ pub fn closest_point_duals(
         &vec3::sub(&dist.point_a, &dist.point_b),
         1.0 / dist.distance,
     );
-    let mut lo = split_over_active_faces(obstacle, &dist.point_b, &n)?;
+    let lo = split_over_active_faces(obstacle, &dist.point_b, &n)?;
     let r = pose.rotation();
     let z_body = vec3::mat_t_vec(r, &vec3::sub(&dist.point_a, pose.translation()));
-    let mut lb = split_over_active_faces(body, &z_body, &vec3::neg(&vec3::mat_t_vec(r, &n)))?;
-    // ‖A_Oᵀλ_O‖ is 1 up to the split's round-off: scaled to ≤ 1 exactly, as in the SOCP path
-    let w = obstacle
-        .normals()
-        .iter()
-        .zip(&lo)
-        .fold([0.0; 3], |w, (a, &l)| vec3::add(&w, &vec3::scale(a, l)));
-    let norm = vec3::norm(&w);
-    if norm > 1.0 {
-        lo.iter_mut().chain(lb.iter_mut()).for_each(|l| *l /= norm);
-    }
+    let lb = split_over_active_faces(body, &z_body, &vec3::neg(&vec3::mat_t_vec(r, &n)))?;
     let rows = obca_rows(body, obstacle, &pose.to_pose(), &lo, &lb).ok()?;
     let equality_residual = rows[1].abs().max(rows[2].abs()).max(rows[3].abs());
     let bound = rows[ROW_DISTANCE];
-    if !((bound - dist.distance).abs() <= 1e-8 && equality_residual <= 1e-8) {
+    if !((bound - dist.distance).abs() <= 1e-8
+        && equality_residual <= 1e-8
+        && rows[ROW_NORM] <= 1.0 + 1e-12)
+    {
         return None;
     }
     Some(ObcaDuals {
