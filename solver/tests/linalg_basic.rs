@@ -560,3 +560,54 @@ fn full_ocp_kkt_factors_with_correct_inertia() {
     .unwrap();
     assert!(out.converged, "{out:?}");
 }
+
+/// `refine_operator` needs `‖K‖∞` only to judge a residual that is not already
+/// small against `‖b‖∞`: with no correction required and an exact first solve the
+/// norm is never computed (and the outcome is converged, no step), while a required
+/// correction or a poor first solve computes it once.
+#[test]
+fn refinement_computes_the_matrix_norm_only_when_the_residual_needs_it() {
+    use polyfly_solver::linalg::refine_operator;
+    // K = [[4, 1], [1, 3]] (lower triangle), factored exactly.
+    let p = SymmetricLower::new(2, &[0, 1, 1], &[0, 0, 1]).unwrap();
+    let values = [4.0, 1.0, 3.0];
+    let mut faer = FaerLdl::default();
+    faer.analyze(2, p.rows(), p.cols()).unwrap();
+    faer.factor(&values).unwrap();
+    let b = [1.0, 2.0];
+    let run = |x0: [f64; 2], min_steps: usize, faer: &mut FaerLdl| {
+        let mut calls = 0;
+        let mut x = x0;
+        let settings = RefineSettings {
+            min_steps,
+            ..RefineSettings::default()
+        };
+        let out = refine_operator(
+            faer,
+            |x: &[f64], r: &mut [f64]| p.residual(&values, x, &b, r),
+            || {
+                calls += 1;
+                Ok(5.0)
+            },
+            &b,
+            &mut x,
+            &settings,
+            &mut RefineScratch::default(),
+        )
+        .unwrap();
+        (out, calls, x)
+    };
+    let mut exact = b;
+    faer.solve_in_place(&mut exact).unwrap();
+    let (out, calls, _) = run(exact, 0, &mut faer);
+    assert_eq!((calls, out.steps), (0, 0));
+    assert!(out.converged && out.residual_ratio <= 1e-10, "{out:?}");
+    // one correction required: the norm is needed for the improvement test
+    let (out, calls, _) = run(exact, 1, &mut faer);
+    assert_eq!(calls, 1, "{out:?}");
+    // a poor start: computed once, and refinement recovers the solution
+    let (out, calls, x) = run([0.0, 0.0], 0, &mut faer);
+    assert_eq!(calls, 1, "{out:?}");
+    assert!(out.converged && out.steps >= 1, "{out:?}");
+    assert!((x[0] - exact[0]).abs() < 1e-12 && (x[1] - exact[1]).abs() < 1e-12);
+}
