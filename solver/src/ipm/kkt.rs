@@ -688,21 +688,19 @@ impl Kkt {
             }
             let off = self.values.len() - self.m;
             let (n, values, target_diagonal) = (self.n, &self.values, &self.target_diagonal);
-            let (target_norm, sums, pattern) =
-                (&mut self.target_norm, &mut self.norm_scratch, &self.pattern);
-            // computed once per factorization, and only if a solve needs it
-            let k_norm = || -> Result<f64, LinSolveError> {
-                if let Some(v) = *target_norm {
-                    return Ok(v);
+            let k_norm = match self.target_norm {
+                Some(v) => v,
+                None => {
+                    // the one-pass bound: the ratio only decides when to stop refining
+                    let sums = &mut self.norm_scratch;
+                    self.pattern.abs_row_sums_bound(values, sums)?;
+                    for (j, &t) in target_diagonal.iter().enumerate() {
+                        sums[n + j] += t.abs() - values[off + j].abs();
+                    }
+                    let v = sums.iter().fold(0.0f64, |m, v| m.max(*v));
+                    self.target_norm = Some(v);
+                    v
                 }
-                // the one-pass bound: the ratio only decides when to stop refining
-                pattern.abs_row_sums_bound(values, sums)?;
-                for (j, &t) in target_diagonal.iter().enumerate() {
-                    sums[n + j] += t.abs() - values[off + j].abs();
-                }
-                let v = sums.iter().fold(0.0f64, |m, v| m.max(*v));
-                *target_norm = Some(v);
-                Ok(v)
             };
             self.solver.solve_in_place(&mut self.sol)?;
             let (pattern, b) = (&self.pattern, &self.b);

@@ -40,9 +40,7 @@ pub struct RefineOutcome {
     pub residual_inf: f64,
     /// Final normwise backward error `‖b − K x‖∞ / (‖K‖∞ ‖x‖∞ + ‖b‖∞)`, with `‖K‖∞`
     /// the largest absolute row sum of the full symmetric matrix (0 if `b = 0` and
-    /// `x = 0`). When no correction is required (`min_steps` = 0) and the first
-    /// residual meets `residual_ratio_max` against `‖b‖∞` alone, `‖K‖∞` is never
-    /// computed and this is that upper bound, `‖b − K x‖∞ / ‖b‖∞`.
+    /// `x = 0`).
     pub residual_ratio: f64,
     /// Whether `residual_ratio <= residual_ratio_max`.
     pub converged: bool,
@@ -81,26 +79,19 @@ pub fn refine<S: KktSolver + ?Sized>(
     let RefineScratch {
         row_sums, merged, ..
     } = scratch;
-    let mut row_sums = std::mem::take(row_sums);
-    let mut merged = std::mem::take(merged);
-    let k_norm = || matrix.inf_norm(values, &mut merged, &mut row_sums);
+    let k_norm = matrix.inf_norm(values, merged, row_sums)?;
     let residual = |x: &[f64], r: &mut [f64]| matrix.residual(values, x, b, r);
-    let out = refine_operator(solver, residual, k_norm, b, x, settings, scratch);
-    scratch.row_sums = row_sums;
-    scratch.merged = merged;
-    out
+    refine_operator(solver, residual, k_norm, b, x, settings, scratch)
 }
 
 /// [`refine`] against a matrix given as an operator: `residual(x, r)` writes
-/// `r = b − K x`, and `k_norm()` returns `‖K‖∞` (or an upper bound); it is called
-/// at most once, and not at all when the first residual already meets the
-/// tolerance against `‖b‖∞` alone (see [`RefineOutcome::residual_ratio`]). Lets a caller refine
+/// `r = b − K x`, and `k_norm` is `‖K‖∞` (or an upper bound). Lets a caller refine
 /// against a matrix that differs from the stored values in a few entries without
 /// storing a modified copy.
-pub fn refine_operator<S, F, N>(
+pub fn refine_operator<S, F>(
     solver: &mut S,
     mut residual_of: F,
-    k_norm: N,
+    k_norm: f64,
     b: &[f64],
     x: &mut [f64],
     settings: &RefineSettings,
@@ -109,7 +100,6 @@ pub fn refine_operator<S, F, N>(
 where
     S: KktSolver + ?Sized,
     F: FnMut(&[f64], &mut [f64]) -> Result<(), LinSolveError>,
-    N: FnOnce() -> Result<f64, LinSolveError>,
 {
     let n = b.len();
     if x.len() != n {
@@ -130,24 +120,6 @@ where
     correction.resize(n, 0.0);
 
     let b_norm = inf_norm(b);
-    residual_of(x, residual)?;
-    let mut residual_inf = inf_norm(residual);
-    // ‖K‖∞‖x‖∞ + ‖b‖∞ ≥ ‖b‖∞: a residual small against ‖b‖∞ alone meets the
-    // tolerance whatever ‖K‖∞ is (one pass over the matrix saved)
-    if settings.min_steps == 0
-        && b_norm > 0.0
-        && residual_inf.is_finite()
-        && residual_inf <= settings.residual_ratio_max * b_norm
-    {
-        let ratio = residual_inf / b_norm;
-        return Ok(RefineOutcome {
-            steps: 0,
-            residual_inf,
-            residual_ratio: ratio,
-            converged: true,
-        });
-    }
-    let k_norm = k_norm()?;
     let ratio_of = |res: &[f64], x: &[f64]| {
         let denom = k_norm * inf_norm(x) + b_norm;
         let r = inf_norm(res);
@@ -157,6 +129,9 @@ where
             r
         }
     };
+
+    residual_of(x, residual)?;
+    let mut residual_inf = inf_norm(residual);
     let mut ratio = ratio_of(residual, x);
     if !ratio.is_finite() {
         return Err(LinSolveError::NonFinite);
