@@ -161,10 +161,7 @@ const SPLIT_TOLERANCE: f64 = 1e-9;
 /// complementarity makes the bound `D` equal the distance. Each split uses at most
 /// three faces (Carathéodory). `None` when the sets touch or overlap, no split is
 /// found, `D` misses the distance by more than 1e-8 m, or `‖A_Oᵀλ_O‖²` exceeds 1
-/// by more than 1e-12 (the caller solves the SOCP then). Scaling such a split down
-/// to norm 1 instead was measured and not kept: on the planner's 72 solves it left
-/// maze_2 from seed 1 at `max_iter` (the end game stalls at a constraint violation of
-/// 4.2e-8 against the planner's 1e-8), where this rule solves all 72.
+/// by more than 1e-12 (the caller solves the SOCP then).
 pub fn closest_point_duals(
     body: &Polytope,
     obstacle: &Polytope,
@@ -185,6 +182,9 @@ pub fn closest_point_duals(
     let rows = obca_rows(body, obstacle, &pose.to_pose(), &lo, &lb).ok()?;
     let equality_residual = rows[1].abs().max(rows[2].abs()).max(rows[3].abs());
     let bound = rows[ROW_DISTANCE];
+    // A norm above 1 by round-off goes to the SOCP rather than being scaled down:
+    // scaling was measured on the planner's 72 solves (docs/benchmarks.md, session 10)
+    // and left maze_2 from seed 1 at `max_iter`, where this rule solves all 72.
     if !((bound - dist.distance).abs() <= 1e-8
         && equality_residual <= 1e-8
         && rows[ROW_NORM] <= 1.0 + 1e-12)
