@@ -16,7 +16,7 @@
 //!   separating-axis test for two boxes ([`box_box_sat`]);
 //! - the OBCA dual collision rows ([`obca`]): generic over
 //!   [`polyfly_ad::Scalar`], a fast closed-form value + Jacobian +
-//!   Hessian block ([`ObcaPair`] with a [`PoseJet`]), and the dual SOCP giving
+//!   Hessian block ([`BoxObcaBlock`] with a [`PoseJet`]), and the dual SOCP giving
 //!   the best multipliers for a fixed pose ([`obca_dual_multipliers`]: from the
 //!   exact closest points, or the dual SOCP).
 //!

@@ -599,14 +599,14 @@ pub fn solve_prepared(
 }
 
 /// As [`solve_prepared`], with `solve` as the NLP solver (the settings are those
-/// `solve_prepared` would use); see [`crate::backend`] for Ipopt.
+/// `solve_prepared` would use); see the `backend` module of the `polyfly` crate for Ipopt.
 ///
 /// Under [`Safety::Continuous`] the solve is repeated while the certificate of
 /// the clearance report is below `margin − CONTINUOUS_TOLERANCE` somewhere: each
-/// round adds collision blocks inside the steps (see [`add_interior_samples`]:
+/// round adds collision blocks inside the steps (see `add_interior_samples`:
 /// at every cut, and over the whole stretch where a watched pair is near) and
 /// re-solves warm from the previous solution (its multipliers carried over,
-/// Clarabel duals for the new blocks, [`warm_resolve_settings`]), at most
+/// dual warm starts for the new blocks, `warm_resolve_settings`), at most
 /// [`MAX_SAFETY_ROUNDS`] times.
 pub fn solve_prepared_with<E>(
     prepared: PreparedNlp,
