@@ -59,21 +59,13 @@ pub fn polytope_distance(a: &Polytope, b: &Polytope) -> Result<DistanceResult, G
     }
 }
 
-/// A polytope's vertex set as parry's support map.
-struct VertexSet<'a>(&'a [[f64; 3]]);
+/// A polytope as parry's support map (its vertex support, [`Polytope::support`]).
+struct VertexSet<'a>(&'a Polytope);
 
 impl parry3d_f64::shape::SupportMap for VertexSet<'_> {
     fn local_support_point(&self, dir: parry3d_f64::math::Vector) -> parry3d_f64::math::Vector {
-        let mut best = self.0[0];
-        let mut best_s = f64::NEG_INFINITY;
-        for v in self.0 {
-            let s = v[0] * dir.x + v[1] * dir.y + v[2] * dir.z;
-            if s > best_s {
-                best_s = s;
-                best = *v;
-            }
-        }
-        parry3d_f64::math::Vector::new(best[0], best[1], best[2])
+        let (_, v) = self.0.support(&[dir.x, dir.y, dir.z]);
+        parry3d_f64::math::Vector::new(v[0], v[1], v[2])
     }
 }
 
@@ -89,8 +81,8 @@ fn gjk_distance(a: &Polytope, b: &Polytope) -> Option<DistanceResult> {
     }
     let ClosestPoints::WithinMargin(p, q) = closest_points_support_map_support_map(
         &parry3d_f64::math::Pose::IDENTITY,
-        &VertexSet(va),
-        &VertexSet(vb),
+        &VertexSet(a),
+        &VertexSet(b),
         f64::MAX,
     ) else {
         return None;
