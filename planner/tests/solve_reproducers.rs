@@ -39,3 +39,33 @@ fn gap_10_warm() {
 fn gap_10_cold() {
     reproduce("gap_10", true);
 }
+
+/// maze_5 from the unperturbed guess at the knots. Without the multiplier reset
+/// on a crawl (`Settings::crawl_reset_iters`, which the planner sets) the solve
+/// crawls at μ = 0.05 from iteration 8 to 217 — primal steps of 1e-3 to 3e-2
+/// under δw of 1e5 to 4e7, the dual infeasibility growing to 6e7 — until its
+/// restoration phase resets the multipliers; 498 iterations in all (session 11).
+/// With the reset after 10 such steps: 370.
+#[test]
+fn maze_5_crawl_is_cut_short_by_the_multiplier_reset() {
+    let run = |reset_after: usize| {
+        let opts = PlanOptions {
+            safety: Some(polyfly_planner::scene::Safety::Knots),
+            solver_options: vec![("crawl_reset_iters".into(), reset_after.to_string())],
+            ..PlanOptions::default()
+        };
+        let p = plan(&scene("maze_5"), &opts).unwrap();
+        eprintln!("crawl_reset_iters {reset_after}: {}", summary(&p));
+        p
+    };
+    let without = run(0);
+    let with = run(polyfly_planner::plan::CRAWL_RESET_ITERS);
+    assert_eq!(without.status.as_str(), "solved");
+    assert_eq!(with.status.as_str(), "solved");
+    assert!(
+        with.stats.iterations < without.stats.iterations,
+        "{} iterations with the reset, {} without",
+        with.stats.iterations,
+        without.stats.iterations
+    );
+}

@@ -744,6 +744,20 @@ settings_table! {
     max_resto_iter: usize = 3_000_000, OptionRange::Any, "Ipopt `max_resto_iter`";
     /// Start in the restoration phase.
     start_with_resto: bool = false, OptionRange::Any, "Ipopt `start_with_resto`";
+    /// After this many consecutive accepted steps shorter than `crawl_step_max`
+    /// (primal step size) whose Hessian needed δw > 0, the constraint multipliers
+    /// are re-estimated by least squares (as after a restoration phase, zero above
+    /// `constr_mult_reset_threshold`), and the count starts again. Such a crawl
+    /// feeds itself: large multipliers make the Hessian indefinite, the large δw
+    /// that this needs makes the multiplier step large (it grows like δw times the
+    /// constraint residual), and the multipliers grow further while the primal
+    /// steps stay short. Ipopt has no such test (its multipliers are reset only by
+    /// its restoration phase, which starts when a line search fails). 0 disables
+    /// (the default; the planner turns it on, see
+    /// `PlanOptions::default_solver_settings`).
+    crawl_reset_iters: usize = 0, OptionRange::Any, "not in Ipopt";
+    /// The step size below which an accepted step counts for `crawl_reset_iters`.
+    crawl_step_max: f64 = 0.05, OptionRange::Open01, "not in Ipopt";
 
     // ---- linear algebra ----
     /// The backend that factors the KKT matrix.

@@ -34,6 +34,9 @@ pub struct SolveStats {
     pub n_refinement_steps: usize,
     /// Iterations spent in the restoration phase.
     pub restoration_iterations: usize,
+    /// Least-squares re-estimates of the constraint multipliers after a crawl
+    /// (`crawl_reset_iters`).
+    pub crawl_resets: usize,
     /// Rows turned into variable bounds by the presolve.
     pub presolved_rows: usize,
 }

@@ -143,6 +143,10 @@ pub struct Solver<'a, P: NlpProblem> {
     out: Output<'a>,
     /// Restoration mode and the cost of restoration phases.
     role: RestorationRole<'a, P>,
+    /// Consecutive crawling steps (see `crawl_reset_iters`).
+    crawl_steps: usize,
+    /// Multiplier re-estimates after crawls.
+    crawl_resets: usize,
     /// When the (outermost) solve started, for `max_wall_time`.
     start_time: Option<Instant>,
 }
@@ -218,6 +222,8 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 last_record: empty_record(),
             },
             role: RestorationRole::default(),
+            crawl_steps: 0,
+            crawl_resets: 0,
             start_time: None,
             settings,
             st,
@@ -286,12 +292,17 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             // (monotone decrease, or the adaptive strategy's mode check).
             self.update_barrier_parameter();
             // the search direction (Hessian, inertia correction, solve).
-            let direction =
-                if self.iter == 0 && self.settings.start_with_resto && !self.role.is_restoration {
-                    Ok(false)
-                } else {
-                    self.compute_search_direction()
-                };
+            let start_resto = self.iter == 0 && self.settings.start_with_resto;
+            if !self.role.is_restoration && self.crawling() {
+                // the multipliers drifted with the crawl: start them afresh
+                self.least_squares_multipliers(self.settings.restoration_multiplier_threshold());
+                self.crawl_resets += 1;
+            }
+            let direction = if !self.role.is_restoration && start_resto {
+                Ok(false)
+            } else {
+                self.compute_search_direction()
+            };
             let outcome = match direction {
                 // backtracking line search; the accepted trial point
                 // becomes the iterate and the filter is augmented if needed.
@@ -299,6 +310,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 Ok(false) => LineSearchOutcome::NeedRestoration,
                 Err(status) => return Exit::Status(status),
             };
+            self.count_crawl(outcome);
             // the feasibility restoration phase when no step was acceptable.
             if outcome == LineSearchOutcome::NeedRestoration {
                 if let Some(exit) = self.restoration_phase() {
@@ -310,6 +322,29 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
                 return Exit::Status(status);
             }
         }
+    }
+
+    /// Whether the last `crawl_reset_iters` steps crawled (then the counter
+    /// restarts and the multipliers are re-estimated).
+    fn crawling(&mut self) -> bool {
+        let limit = self.settings.crawl_reset_iters;
+        if limit > 0 && self.crawl_steps >= limit {
+            self.crawl_steps = 0;
+            return true;
+        }
+        false
+    }
+
+    /// Counts an accepted step shorter than `crawl_step_max` with δw > 0; any
+    /// other outcome restarts the count.
+    fn count_crawl(&mut self, outcome: LineSearchOutcome) {
+        let short = self.out.last_record.alpha_pr < self.settings.crawl_step_max;
+        self.crawl_steps =
+            if outcome == LineSearchOutcome::Accepted && short && self.kkt.delta_w > 0.0 {
+                self.crawl_steps + 1
+            } else {
+                0
+            };
     }
 
     /// residuals and optimality error of the current iterate, the best iterate,

@@ -238,6 +238,7 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
         stats.n_kkt_solves = self.kkt.n_solves + self.role.solves;
         stats.n_refinement_steps = self.kkt.n_refinement_steps + self.role.refinement_steps;
         stats.restoration_iterations = self.role.iterations;
+        stats.crawl_resets = self.crawl_resets;
         let iterations = self.iter;
         if self.cur.iterate.w.is_empty() {
             // initialization failed: report the start point
