@@ -149,9 +149,17 @@ impl PlanOptions {
         s.perturbation_hold_max = 0;
         s.unperturbed_probe_gap_max = 32;
         s.min_refinement_steps = 0;
+        // A crawl (short steps under a large δw, the multipliers growing) is ended
+        // after 10 such steps by a least-squares multiplier estimate: see
+        // docs/benchmarks.md, "Re-measured at 4c7bea8 (session 11)".
+        s.crawl_reset_iters = CRAWL_RESET_ITERS;
         s
     }
 }
+
+/// Consecutive short, regularized steps after which the planner's solves
+/// re-estimate their constraint multipliers (`Settings::crawl_reset_iters`).
+pub const CRAWL_RESET_ITERS: usize = 10;
 
 /// The first barrier parameter of a warm-started solve.
 pub const WARM_MU_INIT: f64 = 0.05;

@@ -41,7 +41,7 @@ fn gap_10_cold() {
 }
 
 /// maze_5 from the unperturbed guess at the knots. Without the multiplier reset
-/// on a crawl (`Settings::crawl_reset_iters`, on by default) the solve
+/// on a crawl (`Settings::crawl_reset_iters`, which the planner sets) the solve
 /// crawls at μ = 0.05 from iteration 8 to 217 — primal steps of 1e-3 to 3e-2
 /// under δw of 1e5 to 4e7, the dual infeasibility growing to 6e7 — until its
 /// restoration phase resets the multipliers; 498 iterations in all (session 11).
@@ -59,7 +59,7 @@ fn maze_5_crawl_is_cut_short_by_the_multiplier_reset() {
         p
     };
     let without = run(0);
-    let with = run(polyfly_solver::Settings::default().crawl_reset_iters);
+    let with = run(polyfly_planner::plan::CRAWL_RESET_ITERS);
     assert_eq!(without.status.as_str(), "solved");
     assert_eq!(with.status.as_str(), "solved");
     assert!(

@@ -752,14 +752,17 @@ settings_table! {
     /// that this needs makes the multiplier step large (it grows like δw times the
     /// constraint residual), and the multipliers grow further while the primal
     /// steps stay short. Ipopt has no such test (its multipliers are reset only by
-    /// its restoration phase, which starts when a line search fails). 0 disables.
+    /// its restoration phase, which starts when a line search fails). 0 disables
+    /// (the default; the planner sets 10, see `PlanOptions::default_solver_settings`).
     /// Measured in session 11 (docs/benchmarks.md, "Multiplier reset on a crawl"):
-    /// on the planner (12 scenes × 3 guesses) 0.90× the iterations at the knots and
-    /// 0.98× under continuous safety, T within ±0.1 % on average (worst single
-    /// solves +3.7 % and −3.1 %); on the 65 visible and 82 further `.nl` problems it
-    /// never fires (identical results), on the planner's own maze_2 `.nl` 133 → 129
-    /// iterations to the same objective.
-    crawl_reset_iters: usize = 10, OptionRange::Any, "not in Ipopt";
+    /// with 10, on the planner (12 scenes × 3 guesses) 0.90× the iterations at the
+    /// knots and 0.98× under continuous safety, T within +0.1 % on average (worst
+    /// single solves +3.7 % and −3.1 %); on the 65 visible and 82 further `.nl`
+    /// problems it never fires, on the planner's own maze_2 `.nl` 133 → 129
+    /// iterations to the same objective; but on the larger Maros–Meszaros set it
+    /// sends QPs whose inertia correction needs δw > 0 astray (Q25FV47 698 → 1674
+    /// iterations at the 60 s limit, QSCFXM3 281 → 312), hence off by default.
+    crawl_reset_iters: usize = 0, OptionRange::Any, "not in Ipopt";
     /// The step size below which an accepted step counts for `crawl_reset_iters`.
     crawl_step_max: f64 = 0.05, OptionRange::Open01, "not in Ipopt";
 

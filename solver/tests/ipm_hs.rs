@@ -1156,18 +1156,17 @@ fn constr_mult_reset_threshold_decides_the_multipliers_after_restoration() {
 
 /// `crawl_reset_iters` at its most eager (the constraint multipliers re-estimated
 /// after every step shorter than 0.99 that needed δw > 0): resets happen on the HS
-/// set and change paths, and every problem still reaches its f*. With 0 none
-/// happens.
+/// set and change paths, and every problem still reaches its f*. Off by default.
 #[test]
 fn crawl_reset_reestimates_the_multipliers_and_every_problem_still_solves() {
-    let default = solve_all(|s| s.crawl_reset_iters = 0);
+    let default = solve_all(|_| {});
     let eager = solve_all(|s| {
         s.crawl_reset_iters = 1;
         s.crawl_step_max = 0.99;
     });
     let (mut resets, mut changed) = (0, 0);
     for (((name, a), (_, b)), case) in default.iter().zip(&eager).zip(all_cases()) {
-        assert_eq!(a.stats.crawl_resets, 0, "{name}: off");
+        assert_eq!(a.stats.crawl_resets, 0, "{name}: off by default");
         check(name, b, case.f_star);
         resets += b.stats.crawl_resets;
         changed += usize::from(paths_differ(a, b));
