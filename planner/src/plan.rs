@@ -151,7 +151,7 @@ impl PlanOptions {
         s.min_refinement_steps = 0;
         // A crawl (short steps under a large δw, the multipliers growing) is ended
         // after 10 such steps by a least-squares multiplier estimate: see
-        // docs/benchmarks.md, "Re-measured at 4c7bea8 (session 11)".
+        // docs/benchmarks.md, "Re-measured at a3f7c41 (session 11)".
         s.crawl_reset_iters = CRAWL_RESET_ITERS;
         s
     }

@@ -754,7 +754,7 @@ settings_table! {
     /// steps stay short. Ipopt has no such test (its multipliers are reset only by
     /// its restoration phase, which starts when a line search fails). 0 disables
     /// (the default; the planner sets 10, see `PlanOptions::default_solver_settings`).
-    /// Measured in session 11 (docs/benchmarks.md, "Multiplier reset on a crawl"):
+    /// Measured in session 11 (docs/benchmarks.md, "Re-measured at a3f7c41"):
     /// with 10, on the planner (12 scenes × 3 guesses) 0.90× the iterations at the
     /// knots and 0.98× under continuous safety, T within +0.1 % on average (worst
     /// single solves +3.7 % and −3.1 %); on the 65 visible and 82 further `.nl`
