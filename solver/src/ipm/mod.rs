@@ -291,18 +291,19 @@ impl<'a, P: NlpProblem> Solver<'a, P> {
             // the barrier problem's convergence test and the update of μ and τ
             // (monotone decrease, or the adaptive strategy's mode check).
             self.update_barrier_parameter();
-            // the search direction (Hessian, inertia correction, solve).
-            let start_resto = self.iter == 0 && self.settings.start_with_resto;
+            // Not in Ipopt: after a crawl of short regularized steps the multipliers
+            // have drifted; they start afresh from their least-squares estimate.
             if !self.role.is_restoration && self.crawling() {
-                // the multipliers drifted with the crawl: start them afresh
                 self.least_squares_multipliers(self.settings.restoration_multiplier_threshold());
                 self.crawl_resets += 1;
             }
-            let direction = if !self.role.is_restoration && start_resto {
-                Ok(false)
-            } else {
-                self.compute_search_direction()
-            };
+            // the search direction (Hessian, inertia correction, solve).
+            let direction =
+                if self.iter == 0 && self.settings.start_with_resto && !self.role.is_restoration {
+                    Ok(false)
+                } else {
+                    self.compute_search_direction()
+                };
             let outcome = match direction {
                 // backtracking line search; the accepted trial point
                 // becomes the iterate and the filter is augmented if needed.
